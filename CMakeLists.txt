@@ -1,0 +1,54 @@
+cmake_minimum_required(VERSION 3.22)
+project(eulerwheel VERSION 0.1.0 LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+if(NOT CMAKE_BUILD_TYPE)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "" FORCE)
+endif()
+set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
+
+option(EW_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+if(EW_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
+find_package(Eigen3 3.4 REQUIRED NO_MODULE)
+find_package(CGAL REQUIRED)
+find_package(ZLIB REQUIRED)
+find_package(Threads REQUIRED)
+find_package(GTest REQUIRED)
+find_path(SPECTRA_INCLUDE_DIR Spectra/GenEigsSolver.h REQUIRED)
+
+include(GNUInstallDirs)
+set(EW_SHARE_SUBDIR ${CMAKE_INSTALL_DATADIR}/eulerwheel)
+
+# One library holds all the work; each tool is a thin main() over it.
+file(GLOB_RECURSE EW_LIB_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/lib/*.cpp)
+add_library(eulerwheel STATIC ${EW_LIB_SOURCES})
+target_include_directories(eulerwheel PUBLIC ${CMAKE_SOURCE_DIR}/lib ${SPECTRA_INCLUDE_DIR})
+target_link_libraries(eulerwheel PUBLIC Eigen3::Eigen CGAL::CGAL ZLIB::ZLIB Threads::Threads)
+target_compile_options(eulerwheel PRIVATE -Wall -Wextra)
+target_compile_definitions(eulerwheel PRIVATE
+  EW_SOURCE_SHARE_DIR="${CMAKE_SOURCE_DIR}/share/eulerwheel"
+  EW_INSTALL_SHARE_REL="${EW_SHARE_SUBDIR}")
+
+file(GLOB EW_TOOL_DIRS CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/tools/*)
+set(EW_TOOLS "")
+foreach(dir ${EW_TOOL_DIRS})
+  if(EXISTS ${dir}/main.cpp)
+    get_filename_component(tool ${dir} NAME)
+    add_executable(${tool} ${dir}/main.cpp)
+    target_link_libraries(${tool} PRIVATE eulerwheel)
+    target_compile_options(${tool} PRIVATE -Wall -Wextra)
+    list(APPEND EW_TOOLS ${tool})
+  endif()
+endforeach()
+
+install(TARGETS ${EW_TOOLS} RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+install(DIRECTORY ${CMAKE_SOURCE_DIR}/share/eulerwheel/ DESTINATION ${EW_SHARE_SUBDIR})
+
+enable_testing()
+add_subdirectory(tests)
+add_subdirectory(bench)

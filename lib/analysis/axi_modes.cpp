@@ -1,0 +1,75 @@
+#include "analysis/axi_modes.hpp"
+
+#include "core/parallel.hpp"
+#include "core/units.hpp"
+#include "solve/sym_modes.hpp"
+
+#include <cstdio>
+#include <sstream>
+
+namespace ew::analysis {
+
+AxiModes axi_modes(const models::AxiMatrices& m, double fmax_hz, int threads) {
+    std::vector<int> hs;
+    for (const auto& [h, blocks] : m.harmonic) hs.push_back(h);
+    std::vector<std::vector<AxiMode>> per(hs.size());
+    const double wmax = units::hz_to_rad(fmax_hz);
+    parallel_for(static_cast<int>(hs.size()), threads, [&](int i, int) {
+        const int h = hs[i];
+        solve::SymModes sm = solve::lowest_modes(m.harmonic.at(h).K, m.M, wmax * wmax);
+        for (Eigen::Index k = 0; k < sm.lambda.size(); ++k) {
+            AxiMode md;
+            md.h = h;
+            md.freq_hz = units::rad_to_hz(std::sqrt(std::max(0.0, sm.lambda[k])));
+            md.x = sm.X.col(k);
+            md.label = label_axi_mode(m.mesh, m.M, md.x, md.freq_hz, kRigidHz);
+            per[i].push_back(std::move(md));
+        }
+    });
+    AxiModes out;
+    out.fmax_hz = fmax_hz;
+    for (auto& v : per)
+        for (auto& md : v) out.modes.push_back(std::move(md));
+    return out;
+}
+
+void put_axi_modes(io::MatFile& f, const AxiModes& modes, const models::AxiMatrices& m) {
+    const Eigen::Index n = m.M.rows(), k = static_cast<Eigen::Index>(modes.modes.size());
+    std::vector<std::int64_t> h, nc, fam, mult;
+    Eigen::MatrixXd freq(k, 1), X(n, k);
+    for (Eigen::Index i = 0; i < k; ++i) {
+        const AxiMode& md = modes.modes[i];
+        h.push_back(md.h);
+        nc.push_back(md.label.nc);
+        fam.push_back(static_cast<int>(md.label.family));
+        mult.push_back(md.h == 0 ? 1 : 2);
+        freq(i, 0) = md.freq_hz;
+        X.col(i) = md.x;
+    }
+    f.set("model", std::string("axi"));
+    f.set("fmax_hz", io::scalar_value(modes.fmax_hz));
+    f.set("h", io::IntArray::column(h));
+    f.set("freq_hz", freq);
+    f.set("nc", io::IntArray::column(nc));
+    f.set("family", io::IntArray::column(fam));
+    f.set("family_names", std::string("rigid,axial,radial,circumferential"));
+    f.set("multiplicity", io::IntArray::column(mult));
+    f.set("X", X);
+    f.set("M", m.M);
+    mesh::put_section_mesh(f, m.mesh, "mesh_");
+}
+
+std::string axi_modes_tsv(const AxiModes& modes) {
+    std::ostringstream s;
+    s << "mode\tfreq_hz\th\tnc\tfamily\tmultiplicity\n";
+    char buf[64];
+    int i = 1;
+    for (const auto& md : modes.modes) {
+        std::snprintf(buf, sizeof buf, "%.6f", md.freq_hz);
+        s << i++ << '\t' << buf << '\t' << md.h << '\t' << md.label.nc << '\t' << to_string(md.label.family) << '\t'
+          << (md.h == 0 ? 1 : 2) << '\n';
+    }
+    return s.str();
+}
+
+}  // namespace ew::analysis

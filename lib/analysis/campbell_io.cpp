@@ -1,0 +1,177 @@
+// Container and text forms of a Campbell diagram.
+#include "analysis/assignment.hpp"
+#include "analysis/axi_modes.hpp"
+#include "analysis/campbell.hpp"
+#include "analysis/mac.hpp"
+#include "core/errors.hpp"
+#include "core/units.hpp"
+
+#include <cstdio>
+#include <sstream>
+
+namespace ew::analysis {
+namespace {
+
+Eigen::MatrixXd column(const std::vector<double>& v) {
+    Eigen::MatrixXd c(static_cast<Eigen::Index>(v.size()), 1);
+    for (size_t i = 0; i < v.size(); ++i) c(static_cast<Eigen::Index>(i), 0) = v[i];
+    return c;
+}
+
+std::vector<double> to_vector(const Eigen::MatrixXd& m) { return std::vector<double>(m.data(), m.data() + m.size()); }
+
+std::string fmt(const char* f, double v) {
+    char buf[64];
+    std::snprintf(buf, sizeof buf, f, v);
+    return buf;
+}
+
+}  // namespace
+
+void put_campbell(io::MatFile& f, const CampbellResult& r, const models::AxiMatrices& m) {
+    const Eigen::Index n = m.M.rows(), R = static_cast<Eigen::Index>(r.roots.size());
+    std::vector<std::int64_t> sp, h, dir, nc, fam;
+    std::vector<double> om, gr, err;
+    Eigen::MatrixXd X(n, R);
+    bool vectors = true;
+    for (Eigen::Index k = 0; k < R; ++k) {
+        const CampbellRoot& c = r.roots[k];
+        sp.push_back(c.speed + 1);
+        h.push_back(c.h);
+        dir.push_back(c.direction);
+        nc.push_back(c.label.nc);
+        fam.push_back(static_cast<int>(c.label.family));
+        om.push_back(c.omega.real());
+        gr.push_back(c.omega.imag());
+        err.push_back(c.error_hz);
+        if (c.x.size() == n) X.col(k) = c.x;
+        else vectors = false;
+    }
+    f.set("model", std::string("axi"));
+    f.set("frame", std::string(r.frame == Frame::Fixed ? "fixed" : "rotating"));
+    f.set("stiffening", std::string(models::to_string(m.stiffening)));
+    f.set("kinematics", std::string(models::to_string(m.kinematics)));
+    f.set("fmax_hz", io::scalar_value(r.fmax_hz));
+    f.set("R0", io::scalar_value(m.mesh.R0));
+    f.set("speed_kmh", column(r.speed_kmh));
+    f.set("Omega", column(r.Omega));
+    f.set("root_speed", io::IntArray::column(sp));
+    f.set("root_h", io::IntArray::column(h));
+    f.set("root_omega", column(om));
+    f.set("root_growth", column(gr));
+    f.set("root_direction", io::IntArray::column(dir));
+    f.set("root_nc", io::IntArray::column(nc));
+    f.set("root_family", io::IntArray::column(fam));
+    f.set("family_names", std::string("rigid,axial,radial,circumferential"));
+    f.set("root_error_hz", column(err));
+    f.set("certified_points", io::scalar_value(r.certified_points));
+    f.set("points", io::scalar_value(r.points));
+    if (vectors) f.set("X", X);
+    f.set("M", m.M);
+    mesh::put_section_mesh(f, m.mesh, "mesh_");
+}
+
+CampbellResult get_campbell(const io::MatFile& f) {
+    CampbellResult r;
+    std::string frame = f.text("frame");
+    if (frame != "fixed" && frame != "rotating") throw DataError("campbell: unknown frame '" + frame + "'");
+    r.frame = frame == "fixed" ? Frame::Fixed : Frame::Rotating;
+    r.fmax_hz = f.scalar("fmax_hz");
+    r.speed_kmh = to_vector(f.dense("speed_kmh"));
+    r.Omega = to_vector(f.dense("Omega"));
+    if (r.speed_kmh.size() != r.Omega.size()) throw DataError("campbell: speed_kmh and Omega differ in length");
+    io::IntArray sp = f.ints("root_speed"), h = f.ints("root_h"), dir = f.ints("root_direction"), nc = f.ints("root_nc"),
+                 fam = f.ints("root_family");
+    const Eigen::MatrixXd& om = f.dense("root_omega");
+    const Eigen::MatrixXd& gr = f.dense("root_growth");
+    const Eigen::MatrixXd& err = f.dense("root_error_hz");
+    const size_t R = sp.data.size();
+    for (auto* a : {&h.data, &dir.data, &nc.data, &fam.data})
+        if (a->size() != R) throw DataError("campbell: root arrays differ in length");
+    if (static_cast<size_t>(om.size()) != R || static_cast<size_t>(gr.size()) != R || static_cast<size_t>(err.size()) != R)
+        throw DataError("campbell: root arrays differ in length");
+    const Eigen::MatrixXd* X = f.has("X") ? &f.dense("X") : nullptr;
+    if (X && static_cast<size_t>(X->cols()) != R) throw DataError("campbell: X has a column count different from the roots");
+    for (size_t k = 0; k < R; ++k) {
+        CampbellRoot c;
+        if (sp.data[k] < 1 || sp.data[k] > static_cast<std::int64_t>(r.Omega.size()))
+            throw DataError("campbell: root " + std::to_string(k + 1) + " has speed index out of range");
+        if (fam.data[k] < 0 || fam.data[k] > 3 || dir.data[k] < -1 || dir.data[k] > 1)
+            throw DataError("campbell: root " + std::to_string(k + 1) + " has an invalid label");
+        c.speed = static_cast<int>(sp.data[k] - 1);
+        c.h = static_cast<int>(h.data[k]);
+        c.direction = static_cast<int>(dir.data[k]);
+        c.label.nc = static_cast<int>(nc.data[k]);
+        c.label.family = static_cast<Family>(fam.data[k]);
+        c.omega = {om(static_cast<Eigen::Index>(k)), gr(static_cast<Eigen::Index>(k))};
+        c.error_hz = err(static_cast<Eigen::Index>(k));
+        if (X) c.x = X->col(static_cast<Eigen::Index>(k));
+        r.roots.push_back(std::move(c));
+    }
+    return r;
+}
+
+std::string campbell_tsv(const CampbellResult& r) {
+    std::ostringstream s;
+    s << "speed_kmh\tomega_rad_s\th\tdirection\tfreq_hz\tgrowth_1_s\tnc\tfamily\terror_hz\n";
+    for (const auto& c : r.roots) {
+        s << fmt("%.6g", r.speed_kmh[c.speed]) << '\t' << fmt("%.6f", r.Omega[c.speed]) << '\t' << c.h << '\t'
+          << direction_name(c.direction) << '\t' << fmt("%.6f", c.freq_hz()) << '\t' << fmt("%.6g", c.omega.imag())
+          << '\t' << c.label.nc << '\t' << to_string(c.label.family) << '\t' << fmt("%.2e", c.error_hz) << '\n';
+    }
+    return s.str();
+}
+
+std::string table1_tsv(const CampbellResult& r, const io::SparseReal& M) {
+    if (r.Omega.size() < 2 || r.Omega.front() != 0.0)
+        throw UsageError("the table needs the speeds 0 and the speed of the table");
+    const int last = static_cast<int>(r.Omega.size()) - 1;
+    const double OmegaHz = units::rad_to_hz(r.Omega[last]);
+    std::ostringstream s;
+    s << "omega_n_hz\th\tnc\tfamily\tbackward_hz\tbackward_formula_hz\tbackward_diff_pct\tforward_hz\tforward_formula_hz"
+         "\tforward_diff_pct\n";
+    struct Line {
+        double fn;
+        std::string text;
+    };
+    std::vector<Line> lines;
+    int hmax = 0;
+    for (const auto& c : r.roots) hmax = std::max(hmax, c.h);
+    for (int h = 1; h <= hmax; ++h) {
+        std::vector<const CampbellRoot*> base, fwd, bwd;
+        for (const auto& c : r.roots) {
+            if (c.h != h || c.label.family == Family::Rigid) continue;
+            if (c.speed == 0 && c.direction == kForward) base.push_back(&c);
+            if (c.speed == last && c.direction == kForward) fwd.push_back(&c);
+            if (c.speed == last && c.direction == kBackward) bwd.push_back(&c);
+        }
+        auto pair_with = [&](const std::vector<const CampbellRoot*>& at) {
+            Eigen::MatrixXd score(base.size(), at.size());
+            for (size_t i = 0; i < base.size(); ++i)
+                for (size_t j = 0; j < at.size(); ++j) score(i, j) = mac(base[i]->x, at[j]->x, M);
+            return max_assignment(score);
+        };
+        std::vector<int> pf = pair_with(fwd), pb = pair_with(bwd);
+        for (size_t i = 0; i < base.size(); ++i) {
+            double fn = base[i]->freq_hz();
+            std::ostringstream l;
+            l << fmt("%.2f", fn) << '\t' << h << '\t' << base[i]->label.nc << '\t' << to_string(base[i]->label.family);
+            auto cols = [&](int j, const std::vector<const CampbellRoot*>& at, double formula) {
+                if (j < 0) {
+                    l << "\t-\t" << fmt("%.2f", formula) << "\t-";
+                    return;
+                }
+                double f = at[j]->freq_hz();
+                l << '\t' << fmt("%.2f", f) << '\t' << fmt("%.2f", formula) << '\t' << fmt("%.2f", 100.0 * (f - formula) / f);
+            };
+            cols(pb[i], bwd, fn - h * OmegaHz);
+            cols(pf[i], fwd, fn + h * OmegaHz);
+            lines.push_back({fn, l.str()});
+        }
+    }
+    std::stable_sort(lines.begin(), lines.end(), [](const Line& a, const Line& b) { return a.fn < b.fn; });
+    for (auto& l : lines) s << l.text << '\n';
+    return s.str();
+}
+
+}  // namespace ew::analysis

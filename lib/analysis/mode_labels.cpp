@@ -1,0 +1,81 @@
+#include "analysis/mode_labels.hpp"
+
+#include "core/errors.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <vector>
+
+namespace ew::analysis {
+
+const char* to_string(Family f) {
+    switch (f) {
+        case Family::Rigid: return "rigid";
+        case Family::Axial: return "axial";
+        case Family::Radial: return "radial";
+        case Family::Circumferential: return "circumferential";
+    }
+    return "?";
+}
+
+Family parse_family(const std::string& s) {
+    for (Family f : {Family::Rigid, Family::Axial, Family::Radial, Family::Circumferential})
+        if (s == to_string(f)) return f;
+    throw DataError("unknown mode family '" + s + "'");
+}
+
+ModeLabel label_axi_mode(const mesh::SectionMesh& mesh, const io::SparseReal& M, const Eigen::VectorXd& x,
+                         double freq_hz, double rigid_hz) {
+    const int n = mesh.num_nodes();
+    ModeLabel lab;
+    // M = m_ab (x) I3, so the kinetic energy splits exactly by component.
+    Eigen::VectorXd Mx = M * x;
+    double e[3] = {0, 0, 0};
+    for (int a = 0; a < n; ++a)
+        for (int c = 0; c < 3; ++c) e[c] += x[3 * a + c] * Mx[3 * a + c];
+    double et = e[0] + e[1] + e[2];
+    if (et > 0) {
+        lab.frac_r = e[0] / et;
+        lab.frac_t = e[1] / et;
+        lab.frac_z = e[2] / et;
+    }
+    int dom = 0;
+    if (e[1] > e[dom]) dom = 1;
+    if (e[2] > e[dom]) dom = 2;
+    lab.family = std::abs(freq_hz) < rigid_hz ? Family::Rigid
+                 : dom == 0                   ? Family::Radial
+                 : dom == 1                   ? Family::Circumferential
+                                              : Family::Axial;
+
+    // Lumped nodal masses (row sums of one component block) weight the band means.
+    Eigen::VectorXd ones = Eigen::VectorXd::Zero(3 * n);
+    for (int a = 0; a < n; ++a) ones[3 * a] = 1.0;
+    Eigen::VectorXd lumped = M * ones;
+    double rmin = mesh.nodes.col(1).minCoeff(), rmax = mesh.nodes.col(1).maxCoeff();
+    const int bands = 24;
+    std::vector<double> num(bands, 0.0), den(bands, 0.0);
+    for (int a = 0; a < n; ++a) {
+        double t = (rmax > rmin) ? (mesh.nodes(a, 1) - rmin) / (rmax - rmin) : 0.0;
+        int b = std::min(bands - 1, static_cast<int>(t * bands));
+        double w = lumped[3 * a];
+        num[b] += w * x[3 * a + dom];
+        den[b] += w;
+    }
+    std::vector<double> mean;
+    double amax = 0;
+    for (int b = 0; b < bands; ++b)
+        if (den[b] > 0) {
+            mean.push_back(num[b] / den[b]);
+            amax = std::max(amax, std::abs(mean.back()));
+        }
+    int sign = 0;
+    for (double v : mean) {
+        if (std::abs(v) < 0.1 * amax) continue;
+        int s = v > 0 ? 1 : -1;
+        if (sign != 0 && s != sign) ++lab.nc;
+        sign = s;
+    }
+    return lab;
+}
+
+}  // namespace ew::analysis

@@ -1,0 +1,358 @@
+#include "cli/tool.hpp"
+
+#include "cli/atomic_file.hpp"
+#include "core/errors.hpp"
+#include "core/version.hpp"
+
+#include <cerrno>
+#include <cmath>
+#include <cstring>
+#include <cstdlib>
+#include <fstream>
+#include <iostream>
+#include <memory>
+#include <set>
+#include <sstream>
+#include <thread>
+#include <unistd.h>
+
+namespace ew::cli {
+namespace {
+
+// Options every tool has; `reads_input` adds -i.
+std::vector<Option> common_options(const Spec& spec) {
+    std::vector<Option> o;
+    if (spec.reads_input) o.push_back({"input", 'i', "FILE", "read from FILE instead of stdin", ""});
+    o.push_back({"output", 'o', "FILE", "write to FILE (atomically) instead of stdout", ""});
+    o.push_back({"threads", 0, "N", "worker threads (results do not depend on it)", "all cores"});
+    o.push_back({"verbose", 'v', "", "more diagnostics on stderr", ""});
+    o.push_back({"quiet", 'q', "", "no diagnostics except errors", ""});
+    o.push_back({"version", 0, "", "print the version and exit", ""});
+    o.push_back({"help", 'h', "", "print this help and exit", ""});
+    return o;
+}
+
+// Options that say where data goes or how chatty the tool is: they do not change the
+// result, so they are left out of the recorded command (pipes and files give equal bytes).
+bool affects_result(const std::string& name) {
+    static const std::set<std::string> neutral{"input", "output", "threads", "verbose", "quiet"};
+    return neutral.count(name) == 0;
+}
+
+std::string quote_if_needed(const std::string& s) {
+    if (!s.empty() && s.find_first_of(" \t'\"\\$`") == std::string::npos) return s;
+    std::string q = "'";
+    for (char c : s) q += (c == '\'') ? std::string("'\\''") : std::string(1, c);
+    return q + "'";
+}
+
+}  // namespace
+
+class Parser {
+public:
+    explicit Parser(const Spec& spec) : spec_(spec), all_(spec.options) {
+        for (auto& o : common_options(spec)) all_.push_back(o);
+    }
+
+    // Returns parsed args; collects every problem and throws one UsageError listing them.
+    Args parse(int argc, char** argv, std::string& command) {
+        Args a;
+        a.spec_ = &spec_;
+        std::vector<std::string> errors;
+        std::ostringstream cmd;
+        cmd << spec_.name;
+        bool options_done = false;
+        for (int k = 1; k < argc; ++k) {
+            std::string tok = argv[k];
+            if (options_done || tok == "-" || tok.empty() || tok[0] != '-') {
+                a.positional_.push_back(tok);
+                cmd << ' ' << quote_if_needed(tok);
+                continue;
+            }
+            if (tok == "--") {
+                options_done = true;
+                continue;
+            }
+            std::string name, value;
+            bool has_inline = false;
+            const Option* opt = nullptr;
+            if (tok.rfind("--", 0) == 0) {
+                name = tok.substr(2);
+                auto eq = name.find('=');
+                if (eq != std::string::npos) {
+                    value = name.substr(eq + 1);
+                    name = name.substr(0, eq);
+                    has_inline = true;
+                }
+                opt = find_long(name);
+            } else if (tok.size() == 2) {
+                opt = find_short(tok[1]);
+            }
+            if (!opt) {
+                errors.push_back("unknown option '" + tok + "'; see " + spec_.name + " --help");
+                continue;
+            }
+            name = opt->name;
+            if (opt->arg.empty()) {
+                if (has_inline) errors.push_back("option --" + name + " takes no value");
+            } else if (!has_inline) {
+                if (k + 1 >= argc) {
+                    errors.push_back("option --" + name + " needs a value (" + opt->arg + ")");
+                    continue;
+                }
+                value = argv[++k];
+            }
+            if (a.values_.count(name)) {
+                errors.push_back("option --" + name + " given more than once");
+                continue;
+            }
+            a.values_[name] = value;
+            if (affects_result(name) && name != "help" && name != "version") {
+                cmd << " --" << name;
+                if (!opt->arg.empty()) cmd << ' ' << quote_if_needed(value);
+            }
+        }
+        if (a.values_.count("help") || a.values_.count("version")) return a;
+        int np = static_cast<int>(a.positional_.size());
+        if (np < spec_.min_positional || np > spec_.max_positional) {
+            if (spec_.max_positional == 0)
+                errors.push_back("unexpected argument '" + a.positional_.front() +
+                                 "' (input comes from stdin or -i FILE)");
+            else
+                errors.push_back("expected " + std::to_string(spec_.min_positional) +
+                                 (spec_.min_positional == spec_.max_positional
+                                      ? ""
+                                      : " to " + std::to_string(spec_.max_positional)) +
+                                 " file arguments, got " + std::to_string(np));
+        }
+        if (a.values_.count("verbose") && a.values_.count("quiet"))
+            errors.push_back("options -v and -q contradict each other");
+        if (!errors.empty()) {
+            std::string all;
+            for (size_t i = 0; i < errors.size(); ++i) all += (i ? "\n" + spec_.name + ": error: " : "") + errors[i];
+            throw UsageError(all);
+        }
+        command = cmd.str();
+        return a;
+    }
+
+    const std::vector<Option>& all() const { return all_; }
+
+private:
+    const Spec& spec_;
+    std::vector<Option> all_;
+    const Option* find_long(const std::string& n) const {
+        for (auto& o : all_)
+            if (o.name == n) return &o;
+        return nullptr;
+    }
+    const Option* find_short(char c) const {
+        for (auto& o : all_)
+            if (o.short_name && o.short_name == c) return &o;
+        return nullptr;
+    }
+};
+
+const Option& Args::option(const std::string& name) const {
+    for (auto& o : spec_->options)
+        if (o.name == name) return o;
+    static const Option none;
+    return none;
+}
+
+std::string Args::str(const std::string& name) const {
+    auto it = values_.find(name);
+    return it != values_.end() ? it->second : option(name).default_value;
+}
+
+std::optional<double> parse_real(const std::string& s) {
+    if (s.empty()) return std::nullopt;
+    char* end = nullptr;
+    errno = 0;
+    double v = std::strtod(s.c_str(), &end);
+    if (end != s.c_str() + s.size() || errno == ERANGE || !std::isfinite(v)) return std::nullopt;
+    return v;
+}
+
+double Args::real(const std::string& name, double lo, double hi) const {
+    std::string s = str(name);
+    auto v = parse_real(s);
+    if (!v) throw UsageError("--" + name + ": expected a number, got '" + s + "'");
+    if (*v < lo || *v > hi) {
+        std::ostringstream m;
+        m << "--" << name << ": " << s << " is out of range [" << lo << ", " << hi << "]";
+        throw UsageError(m.str());
+    }
+    return *v;
+}
+
+long Args::integer(const std::string& name, long lo, long hi) const {
+    std::string s = str(name);
+    char* end = nullptr;
+    errno = 0;
+    long v = std::strtol(s.c_str(), &end, 10);
+    if (s.empty() || end != s.c_str() + s.size() || errno == ERANGE)
+        throw UsageError("--" + name + ": expected an integer, got '" + s + "'");
+    if (v < lo || v > hi)
+        throw UsageError("--" + name + ": " + s + " is out of range [" + std::to_string(lo) + ", " +
+                         std::to_string(hi) + "]");
+    return v;
+}
+
+std::string Args::choice(const std::string& name, const std::vector<std::string>& choices) const {
+    std::string s = str(name);
+    for (auto& c : choices)
+        if (c == s) return s;
+    std::string list;
+    for (auto& c : choices) list += (list.empty() ? "" : "|") + c;
+    throw UsageError("--" + name + ": expected one of " + list + ", got '" + s + "'");
+}
+
+Context::Context(const Spec& spec, Args args, std::string command)
+    : spec_(spec), args_(std::move(args)), command_(std::move(command)) {
+    if (args_.given("quiet")) verbosity_ = 0;
+    if (args_.given("verbose")) verbosity_ = 2;
+    unsigned hw = std::thread::hardware_concurrency();
+    threads_ = args_.given("threads") ? static_cast<int>(args_.integer("threads", 1, 1024))
+                                      : static_cast<int>(hw ? hw : 1);
+}
+
+std::string Context::input_name() const {
+    std::string f = args_.str("input");
+    return (f.empty() || f == "-") ? "stdin" : f;
+}
+
+std::istream& Context::input() {
+    std::string f = args_.str("input");
+    if (f.empty() || f == "-") {
+        if (isatty(STDIN_FILENO))
+            throw UsageError("no input: stdin is a terminal; pipe a file in or give -i FILE");
+        return std::cin;
+    }
+    if (!file_in_) {
+        auto in = std::make_unique<std::ifstream>(f, std::ios::binary);
+        if (!*in) throw DataError("cannot open input " + f + ": " + std::strerror(errno));
+        file_in_ = std::move(in);
+    }
+    return *file_in_;
+}
+
+io::MatFile Context::read_container() {
+    std::istream& in = input();
+    return io::read_mat(in, input_name());
+}
+
+io::MatFile Context::read_container_file(const std::string& path) const {
+    if (path == "-") {
+        if (isatty(STDIN_FILENO)) throw UsageError("stdin is a terminal; pipe a file in");
+        return io::read_mat(std::cin, "stdin");
+    }
+    std::ifstream in(path, std::ios::binary);
+    if (!in) throw DataError("cannot open " + path + ": " + std::strerror(errno));
+    return io::read_mat(in, path);
+}
+
+bool Context::output_is_terminal() const {
+    std::string f = args_.str("output");
+    return (f.empty() || f == "-") && isatty(STDOUT_FILENO);
+}
+
+void Context::write_bytes(const std::string& bytes, bool binary) {
+    std::string f = args_.str("output");
+    if (f.empty() || f == "-") {
+        if (binary && isatty(STDOUT_FILENO))
+            throw UsageError("refusing to write a binary container to a terminal; redirect stdout or give -o FILE");
+        std::cout.write(bytes.data(), static_cast<std::streamsize>(bytes.size()));
+        std::cout.flush();
+        if (!std::cout) throw std::runtime_error("cannot write to stdout");
+        return;
+    }
+    write_file_atomically(f, bytes);
+}
+
+void Context::write_container(const io::MatFile& file) {
+    std::ostringstream s(std::ios::binary);
+    io::write_mat(s, file);
+    write_bytes(s.str(), true);
+}
+
+void Context::write_text(const std::string& text) { write_bytes(text, false); }
+
+void Context::info(const std::string& msg) const {
+    if (verbosity_ >= 1) std::cerr << spec_.name << ": " << msg << '\n';
+}
+void Context::detail(const std::string& msg) const {
+    if (verbosity_ >= 2) std::cerr << spec_.name << ": " << msg << '\n';
+}
+void Context::warn(const std::string& msg) const {
+    if (verbosity_ >= 1) std::cerr << spec_.name << ": warning: " << msg << '\n';
+}
+
+std::string help_text(const Spec& spec) {
+    Parser p(spec);
+    std::ostringstream h;
+    h << spec.name << " - " << spec.purpose << "\n\nSYNOPSIS\n  " << spec.synopsis << "\n";
+    if (!spec.description.empty()) h << "\nDESCRIPTION\n" << spec.description << "\n";
+    h << "\nOPTIONS\n";
+    for (auto& o : p.all()) {
+        std::string left = "  ";
+        left += o.short_name ? std::string("-") + o.short_name + ", " : "    ";
+        left += "--" + o.name + (o.arg.empty() ? "" : " " + o.arg);
+        h << left;
+        if (left.size() < 28) h << std::string(28 - left.size(), ' ');
+        else h << "\n" << std::string(28, ' ');
+        h << o.help;
+        if (!o.default_value.empty()) h << " [" << o.default_value << "]";
+        h << "\n";
+    }
+    if (!spec.examples.empty()) {
+        h << "\nEXAMPLES\n";
+        for (auto& e : spec.examples) h << "  # " << e.what << "\n  $ " << e.command << "\n";
+    }
+    h << "\nExit status: 0 ok, 1 runtime or numerical failure, 2 usage error, 3 bad input data.\n";
+    return h.str();
+}
+
+int run(int argc, char** argv, const Spec& spec, const std::function<void(Context&)>& body) {
+    return run(argc, argv, spec, std::function<int(Context&)>([&](Context& ctx) {
+                   body(ctx);
+                   return static_cast<int>(kExitOk);
+               }));
+}
+
+int run(int argc, char** argv, const Spec& spec, const std::function<int(Context&)>& body) {
+    std::ios::sync_with_stdio(false);
+    const std::string& tool = spec.name;
+    try {
+        Parser parser(spec);
+        std::string command;
+        Args args = parser.parse(argc, argv, command);
+        if (args.given("help")) {
+            std::cout << help_text(spec);
+            return kExitOk;
+        }
+        if (args.given("version")) {
+            std::cout << tool << " (eulerwheel) " << kVersion << "\n";
+            return kExitOk;
+        }
+        Context ctx(spec, std::move(args), command);
+        return body(ctx);
+    } catch (const UsageError& e) {
+        std::cerr << tool << ": error: " << e.what() << "\n";
+        return kExitUsage;
+    } catch (const DataError& e) {
+        std::cerr << tool << ": error: " << e.what() << "\n";
+        return kExitData;
+    } catch (const NumericalError& e) {
+        std::cerr << tool << ": error: " << e.what() << "\n";
+        return kExitRuntime;
+    } catch (const std::bad_alloc&) {
+        std::cerr << tool << ": error: out of memory\n";
+        return kExitRuntime;
+    } catch (const std::exception& e) {
+        std::cerr << tool << ": error: " << e.what() << "\n";
+        return kExitRuntime;
+    }
+}
+
+}  // namespace ew::cli

@@ -1,0 +1,112 @@
+// The one descriptor and driver every executable uses: options, --help, common options,
+// input/output conventions and the mapping of errors to exit codes.
+//
+// Conventions (architecture.md): read stdin and write stdout unless -i/-o are given;
+// data only on stdout, diagnostics on stderr; binary never to a terminal; an -o file is
+// written to a temporary and renamed on success, so a failure leaves nothing behind.
+#pragma once
+#include "io/matfile.hpp"
+#include "io/container.hpp"
+
+#include <functional>
+#include <map>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace ew::cli {
+
+struct Option {
+    std::string name;       // long name without dashes, e.g. "size"
+    char short_name = 0;    // optional, e.g. 'n'
+    std::string arg;        // value placeholder ("MM"); empty for a flag
+    std::string help;
+    std::string default_value;  // shown in --help; returned by Args::str when absent
+};
+
+struct Example {
+    std::string command;  // runnable shell command (tested: every example must succeed)
+    std::string what;
+};
+
+struct Spec {
+    std::string name, purpose, synopsis, description;
+    std::vector<Option> options;
+    std::vector<Example> examples;
+    int min_positional = 0, max_positional = 0;
+    bool reads_input = true;  // adds -i FILE
+};
+
+class Args {
+public:
+    bool given(const std::string& name) const { return values_.count(name) > 0; }
+    bool flag(const std::string& name) const { return given(name); }
+    std::string str(const std::string& name) const;
+    double real(const std::string& name, double lo, double hi) const;
+    long integer(const std::string& name, long lo, long hi) const;
+    // One of `choices`, else UsageError listing them.
+    std::string choice(const std::string& name, const std::vector<std::string>& choices) const;
+    const std::vector<std::string>& positional() const { return positional_; }
+
+private:
+    friend class Parser;
+    const Spec* spec_ = nullptr;
+    std::map<std::string, std::string> values_;
+    std::vector<std::string> positional_;
+    const Option& option(const std::string& name) const;
+};
+
+// Parses a number strictly (whole string, finite); nullopt otherwise.
+std::optional<double> parse_real(const std::string& s);
+
+class Context {
+public:
+    Context(const Spec& spec, Args args, std::string command);
+    const Spec& spec() const { return spec_; }
+    const Args& args() const { return args_; }
+    int threads() const { return threads_; }
+    bool quiet() const { return verbosity_ == 0; }
+    bool verbose() const { return verbosity_ >= 2; }
+
+    // Name of the input for messages: the -i file or "stdin".
+    std::string input_name() const;
+    // The whole input stream (stdin or -i): DataError if stdin is a terminal or empty.
+    std::istream& input();
+    io::MatFile read_container();
+    // A named extra input file (positional arguments of matdiff, ...).
+    io::MatFile read_container_file(const std::string& path) const;
+
+    void write_container(const io::MatFile& file);
+    void write_text(const std::string& text);
+    bool output_is_terminal() const;
+
+    // Diagnostics on stderr, prefixed with the tool name.
+    void info(const std::string& msg) const;     // unless -q
+    void detail(const std::string& msg) const;   // only with -v
+    void warn(const std::string& msg) const;     // unless -q
+
+    io::Provenance provenance() const { return {spec_.name, command_}; }
+
+private:
+    const Spec& spec_;
+    Args args_;
+    std::string command_;
+    int threads_ = 1;
+    int verbosity_ = 1;
+    std::unique_ptr<std::istream> file_in_;
+    void write_bytes(const std::string& bytes, bool binary);
+};
+
+// Parses argv against `spec` (plus the common options), handles --help/--version,
+// runs `body`, maps exceptions to exit codes and one-line messages.
+int run(int argc, char** argv, const Spec& spec, const std::function<void(Context&)>& body);
+// Same, for tools whose normal outcomes include a non-zero status (matdiff: 1 = the files
+// differ): `body` returns the exit code. Pass a std::function<int(Context&)> object, since
+// a lambda returning int would also convert to the void overload.
+int run(int argc, char** argv, const Spec& spec, const std::function<int(Context&)>& body);
+
+// The --help text (also used by the test that runs every example).
+std::string help_text(const Spec& spec);
+
+}  // namespace ew::cli

@@ -1,0 +1,35 @@
+// Isotropic linear elasticity in the strain order used by the axisymmetric integrators:
+// (e_rr, e_tt, e_zz, g_rz, g_rt, g_tz), engineering shears.
+#pragma once
+#include "core/errors.hpp"
+#include "models/axi_matrices.hpp"
+
+#include <Eigen/Dense>
+#include <cmath>
+#include <string>
+
+namespace ew::fe {
+
+using Matrix6d = Eigen::Matrix<double, 6, 6>;
+
+// UsageError unless E > 0, -1 < nu < 0.5, rho > 0 (all finite).
+inline void check_material(const models::Material& m) {
+    if (!(std::isfinite(m.E) && m.E > 0)) throw UsageError("Young's modulus E must be > 0; got " + std::to_string(m.E));
+    if (!(std::isfinite(m.nu) && m.nu > -1 && m.nu < 0.5))
+        throw UsageError("Poisson's ratio nu must be in (-1, 0.5); got " + std::to_string(m.nu));
+    if (!(std::isfinite(m.rho) && m.rho > 0)) throw UsageError("density rho must be > 0; got " + std::to_string(m.rho));
+}
+
+inline Matrix6d isotropic_D(double E, double nu) {
+    const double lambda = E * nu / ((1 + nu) * (1 - 2 * nu));
+    const double mu = E / (2 * (1 + nu));
+    Matrix6d D = Matrix6d::Zero();
+    for (int i = 0; i < 3; ++i) {
+        for (int j = 0; j < 3; ++j) D(i, j) = lambda;
+        D(i, i) = lambda + 2 * mu;
+        D(3 + i, 3 + i) = mu;
+    }
+    return D;
+}
+
+}  // namespace ew::fe

@@ -1,0 +1,75 @@
+#include "fe/quadrature.hpp"
+
+#include "core/errors.hpp"
+
+#include <array>
+#include <cmath>
+#include <mutex>
+#include <numbers>
+#include <string>
+
+namespace ew::fe {
+namespace {
+
+Rule1D compute_rule(int n) {
+    Rule1D r;
+    r.x.resize(n);
+    r.w.resize(n);
+    for (int i = 0; i < (n + 1) / 2; ++i) {
+        // Chebyshev-like initial guess for the i-th largest root, then Newton on P_n.
+        double x = std::cos(std::numbers::pi * (i + 0.75) / (n + 0.5));
+        double dp = 1.0;
+        for (int it = 0; it < 100; ++it) {
+            double p0 = 1.0, p1 = x;
+            for (int k = 2; k <= n; ++k) {
+                const double p2 = ((2.0 * k - 1.0) * x * p1 - (k - 1.0) * p0) / k;
+                p0 = p1;
+                p1 = p2;
+            }
+            dp = n * (x * p1 - p0) / (x * x - 1.0);
+            const double dx = p1 / dp;
+            x -= dx;
+            if (std::abs(dx) < 1e-16) break;
+        }
+        // Recompute the derivative at the converged root for the weight.
+        double p0 = 1.0, p1 = x;
+        for (int k = 2; k <= n; ++k) {
+            const double p2 = ((2.0 * k - 1.0) * x * p1 - (k - 1.0) * p0) / k;
+            p0 = p1;
+            p1 = p2;
+        }
+        dp = n * (x * p1 - p0) / (x * x - 1.0);
+        const double w = 2.0 / ((1.0 - x * x) * dp * dp);
+        // Symmetric pair; the middle root of odd n is exactly 0.
+        r.x[i] = -x;
+        r.x[n - 1 - i] = x;
+        r.w[i] = w;
+        r.w[n - 1 - i] = w;
+        if (2 * i + 1 == n) r.x[i] = 0.0;
+    }
+    return r;
+}
+
+}  // namespace
+
+const Rule1D& gauss_legendre(int n) {
+    constexpr int kMax = 64;
+    if (n < 1 || n > kMax)
+        throw UsageError("Gauss-Legendre rule with " + std::to_string(n) + " points: supported 1.." +
+                         std::to_string(kMax));
+    static std::array<Rule1D, kMax + 1> rules;
+    static std::array<std::once_flag, kMax + 1> once;
+    std::call_once(once[n], [n] { rules[n] = compute_rule(n); });
+    return rules[n];
+}
+
+std::vector<Point2D> gauss_square(int n) {
+    const Rule1D& g = gauss_legendre(n);
+    std::vector<Point2D> p;
+    p.reserve(static_cast<size_t>(n) * n);
+    for (int j = 0; j < n; ++j)
+        for (int i = 0; i < n; ++i) p.push_back({g.x[i], g.x[j], g.w[i] * g.w[j]});
+    return p;
+}
+
+}  // namespace ew::fe

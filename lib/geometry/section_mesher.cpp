@@ -1,0 +1,261 @@
+#include "geometry/section_mesher.hpp"
+
+#include "core/errors.hpp"
+#include "mesh/mesh_quality.hpp"
+
+#include <CGAL/Constrained_Delaunay_triangulation_2.h>
+#include <CGAL/Delaunay_mesh_face_base_2.h>
+#include <CGAL/Delaunay_mesh_size_criteria_2.h>
+#include <CGAL/Delaunay_mesh_vertex_base_2.h>
+#include <CGAL/Delaunay_mesher_2.h>
+#include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
+#include <CGAL/Triangulation_vertex_base_with_info_2.h>
+
+#include <algorithm>
+#include <cmath>
+#include <map>
+#include <numeric>
+
+namespace ew::geometry {
+namespace {
+
+using K = CGAL::Exact_predicates_inexact_constructions_kernel;
+using Vb = CGAL::Delaunay_mesh_vertex_base_2<K, CGAL::Triangulation_vertex_base_with_info_2<int, K>>;
+using Fb = CGAL::Delaunay_mesh_face_base_2<K>;
+using Tds = CGAL::Triangulation_data_structure_2<Vb, Fb>;
+using CDT = CGAL::Constrained_Delaunay_triangulation_2<K, Tds>;
+using Criteria = CGAL::Delaunay_mesh_size_criteria_2<CDT>;
+
+// Quad edges come from halving triangle edges: triangles are refined to twice the size.
+constexpr double kTriangleToQuad = 2.0;
+// A re-sampled curve may deviate from the profile by at most this fraction of the
+// triangle size (it bounds the chord error where the flange is tightly curved).
+constexpr double kMaxChordDeviation = 0.05;
+// Delaunay_mesh_size_criteria_2 shape bound: sin^2 of the smallest angle, 0.125 ~ 20.7 deg.
+constexpr double kShapeBound = 0.125;
+
+double dist_to_segment(const Point& q, const Point& a, const Point& b) {
+    double dz = b.z - a.z, dr = b.r - a.r, l2 = dz * dz + dr * dr;
+    double t = l2 > 0 ? std::clamp(((q.z - a.z) * dz + (q.r - a.r) * dr) / l2, 0.0, 1.0) : 0.0;
+    return std::hypot(a.z + t * dz - q.z, a.r + t * dr - q.r);
+}
+
+// The polyline q re-sampled at n equal arc-length steps (first and last points kept exactly).
+std::vector<Point> resample(const std::vector<Point>& q, const std::vector<double>& s, int n) {
+    std::vector<Point> out{q.front()};
+    size_t j = 0;
+    for (int i = 1; i < n; ++i) {
+        double si = s.back() * i / n;
+        while (j + 2 < q.size() && s[j + 1] < si) ++j;
+        double t = (si - s[j]) / (s[j + 1] - s[j]);
+        out.push_back({q[j].z + t * (q[j + 1].z - q[j].z), q[j].r + t * (q[j + 1].r - q[j].r)});
+    }
+    out.push_back(q.back());
+    return out;
+}
+
+struct Boundary {
+    std::vector<Point> pts;
+    std::vector<int> at_profile;  // profile vertex -> index in pts (-1 if not kept)
+};
+
+// Runs between fixed vertices become straight chords of about `h`, as few as keep the
+// chords within kMaxChordDeviation * h of the profile.
+Boundary make_boundary(const Profile& p, double h) {
+    const int n = p.size();
+    int f0 = 0;
+    while (f0 < n && !p.fixed[static_cast<size_t>(f0)]) ++f0;
+    if (f0 == n) f0 = 0;  // a closed curve without corners: start anywhere
+    Boundary b;
+    b.at_profile.assign(static_cast<size_t>(n), -1);
+    int i = f0;
+    do {
+        std::vector<Point> q{p.vertices[static_cast<size_t>(i)]};
+        b.at_profile[static_cast<size_t>(i)] = static_cast<int>(b.pts.size());
+        int j = i;
+        do {
+            j = (j + 1) % n;
+            q.push_back(p.vertices[static_cast<size_t>(j)]);
+        } while (!p.fixed[static_cast<size_t>(j)] && j != f0);
+        std::vector<double> s(q.size(), 0.0);
+        for (size_t k = 1; k < q.size(); ++k) s[k] = s[k - 1] + std::hypot(q[k].z - q[k - 1].z, q[k].r - q[k - 1].r);
+        int m = std::max(1, static_cast<int>(std::ceil(s.back() / h - 1e-9)));
+        std::vector<Point> c;
+        for (;; ++m) {
+            c = resample(q, s, m);
+            double dev = 0.0;
+            size_t seg = 0;
+            for (size_t k = 1; k + 1 < q.size(); ++k) {
+                while (seg + 1 < static_cast<size_t>(m) && s[k] > s.back() * static_cast<double>(seg + 1) / m) ++seg;
+                dev = std::max(dev, dist_to_segment(q[k], c[seg], c[seg + 1]));
+            }
+            if (dev <= kMaxChordDeviation * h || m >= static_cast<int>(q.size()) - 1) break;
+        }
+        if (m >= static_cast<int>(q.size()) - 1 && q.size() > 2) {
+            c = q;  // as fine as the profile itself: keep its vertices
+            for (size_t k = 1; k + 1 < q.size(); ++k)
+                b.at_profile[static_cast<size_t>((i + static_cast<int>(k)) % n)] = static_cast<int>(b.pts.size() + k);
+        }
+        b.pts.insert(b.pts.end(), c.begin(), c.end() - 1);
+        i = j;
+    } while (i != f0);
+    return b;
+}
+
+}  // namespace
+
+mesh::SectionMesh mesh_section(const Profile& p, const MeshOptions& opt, MeshReport* report) {
+    if (!(opt.size > 0) || !std::isfinite(opt.size)) throw UsageError("--size must be positive");
+    if (p.contact < 0 || p.tread_first < 0) throw std::logic_error("mesh_section: profile without named points");
+    const double h = kTriangleToQuad * opt.size;
+    Boundary bd = make_boundary(p, h);
+    const auto nb = bd.pts.size();
+
+    CDT cdt;
+    std::vector<CDT::Vertex_handle> vh;
+    for (auto& q : bd.pts) vh.push_back(cdt.insert(K::Point_2(q.z, q.r)));
+    if (cdt.number_of_vertices() != nb)
+        throw NumericalError(p.source + ": two boundary points coincide after re-sampling; try a smaller --size");
+    for (size_t k = 0; k < nb; ++k) cdt.insert_constraint(vh[k], vh[(k + 1) % nb]);
+    CGAL::refine_Delaunay_mesh_2(cdt, Criteria(kShapeBound, h));
+
+    // Triangle corners numbered in CGAL's deterministic face order.
+    for (auto v : cdt.finite_vertex_handles()) v->info() = -1;
+    std::vector<Point> nodes;
+    std::vector<std::array<int, 3>> tris;
+    for (auto f : cdt.finite_face_handles()) {
+        if (!f->is_in_domain()) continue;
+        std::array<int, 3> t{};
+        for (int k = 0; k < 3; ++k) {
+            auto v = f->vertex(k);
+            if (v->info() < 0) {
+                v->info() = static_cast<int>(nodes.size());
+                nodes.push_back({v->point().x(), v->point().y()});
+            }
+            t[static_cast<size_t>(k)] = v->info();
+        }
+        tris.push_back(t);
+    }
+    // Midpoint node of edge (a, b), shared between the elements on both sides.
+    std::map<std::pair<int, int>, int> mid;
+    auto midpoint = [&](int a, int b) {
+        auto key = std::minmax(a, b);
+        auto it = mid.find(key);
+        if (it != mid.end()) return it->second;
+        const Point pa = nodes[static_cast<size_t>(a)], pb = nodes[static_cast<size_t>(b)];
+        int id = static_cast<int>(nodes.size());
+        nodes.push_back({0.5 * (pa.z + pb.z), 0.5 * (pa.r + pb.r)});
+        mid.emplace(key, id);
+        return id;
+    };
+    std::vector<std::array<int, 8>> quads;
+    for (auto& t : tris) {
+        int m01 = midpoint(t[0], t[1]), m12 = midpoint(t[1], t[2]), m20 = midpoint(t[2], t[0]);
+        const Point a = nodes[static_cast<size_t>(t[0])], b = nodes[static_cast<size_t>(t[1])],
+                    c = nodes[static_cast<size_t>(t[2])];
+        int g = static_cast<int>(nodes.size());
+        nodes.push_back({(a.z + b.z + c.z) / 3.0, (a.r + b.r + c.r) / 3.0});
+        quads.push_back({t[0], m01, g, m20, -1, -1, -1, -1});
+        quads.push_back({t[1], m12, g, m01, -1, -1, -1, -1});
+        quads.push_back({t[2], m20, g, m12, -1, -1, -1, -1});
+    }
+    mid.clear();  // from here on, midpoints are the Q8 mid-side nodes of quad edges
+    const bool q8 = opt.type == mesh::ElementType::Q8;
+    if (q8)
+        for (auto& q : quads)
+            for (int k = 0; k < 4; ++k) q[static_cast<size_t>(4 + k)] = midpoint(q[static_cast<size_t>(k)], q[static_cast<size_t>((k + 1) % 4)]);
+
+    // Boundary loop of the quad mesh: directed corner edges without their reverse. Elements
+    // are counter-clockwise, so the loop runs counter-clockwise like the profile.
+    std::map<std::pair<int, int>, int> directed;
+    for (auto& q : quads)
+        for (int k = 0; k < 4; ++k) directed[{q[static_cast<size_t>(k)], q[static_cast<size_t>((k + 1) % 4)]}]++;
+    std::map<int, int> next;
+    for (auto& [e, count] : directed)
+        if (!directed.count({e.second, e.first})) next[e.first] = e.second;
+    int start = -1;
+    for (auto& [a, b] : next)
+        if (nodes[static_cast<size_t>(a)] == bd.pts[0]) start = a;
+    if (start < 0) throw NumericalError(p.source + ": mesh boundary lost the first profile vertex");
+    std::vector<int> loop;  // all boundary nodes in order (with Q8 mid-side nodes)
+    std::vector<size_t> anchor(nb, 0);
+    size_t k = 0;
+    for (int cur = start;;) {
+        if (k < nb && nodes[static_cast<size_t>(cur)] == bd.pts[k]) anchor[k++] = loop.size();
+        loop.push_back(cur);
+        int nx = next.at(cur);
+        if (q8) loop.push_back(mid.at(std::minmax(cur, nx)));
+        cur = nx;
+        if (cur == start || loop.size() > 2 * nodes.size()) break;
+    }
+    if (k != nb || loop.size() != (q8 ? 2 : 1) * next.size())
+        throw NumericalError(p.source + ": the mesh boundary is not one loop through the profile vertices");
+    auto chain = [&](int first, int last) {
+        std::vector<int> c;
+        if (first < 0) return c;
+        size_t a = anchor[static_cast<size_t>(bd.at_profile[static_cast<size_t>(first)])];
+        size_t b = anchor[static_cast<size_t>(bd.at_profile[static_cast<size_t>(last)])];
+        for (size_t i = a;; i = (i + 1) % loop.size()) {
+            c.push_back(loop[i]);
+            if (i == b) break;
+        }
+        return c;
+    };
+
+    // Deterministic numbering independent of how the nodes were created: along the longer
+    // side of the section first.
+    double zmin = INFINITY, zmax = -INFINITY, rmin = INFINITY, rmax = -INFINITY;
+    for (auto& q : nodes) zmin = std::min(zmin, q.z), zmax = std::max(zmax, q.z), rmin = std::min(rmin, q.r), rmax = std::max(rmax, q.r);
+    const bool r_first = rmax - rmin >= zmax - zmin;
+    std::vector<int> order(nodes.size());
+    std::iota(order.begin(), order.end(), 0);
+    std::sort(order.begin(), order.end(), [&](int a, int b) {
+        const Point& pa = nodes[static_cast<size_t>(a)];
+        const Point& pb = nodes[static_cast<size_t>(b)];
+        auto ka = r_first ? std::make_pair(pa.r, pa.z) : std::make_pair(pa.z, pa.r);
+        auto kb = r_first ? std::make_pair(pb.r, pb.z) : std::make_pair(pb.z, pb.r);
+        return ka < kb;
+    });
+    std::vector<int> renum(nodes.size());
+    for (size_t i = 0; i < order.size(); ++i) renum[static_cast<size_t>(order[i])] = static_cast<int>(i);
+
+    mesh::SectionMesh m;
+    m.type = opt.type;
+    const int npe = mesh::nodes_per_element(opt.type);
+    m.nodes.resize(static_cast<Eigen::Index>(nodes.size()), 2);
+    for (size_t i = 0; i < order.size(); ++i) {
+        m.nodes(static_cast<Eigen::Index>(i), 0) = nodes[static_cast<size_t>(order[i])].z;
+        m.nodes(static_cast<Eigen::Index>(i), 1) = nodes[static_cast<size_t>(order[i])].r;
+    }
+    m.elements.resize(static_cast<Eigen::Index>(quads.size()), npe);
+    for (size_t e = 0; e < quads.size(); ++e)
+        for (int a = 0; a < npe; ++a)
+            m.elements(static_cast<Eigen::Index>(e), a) = renum[static_cast<size_t>(quads[e][static_cast<size_t>(a)])];
+    for (int v : chain(p.tread_first, p.tread_last)) m.tread_nodes.push_back(renum[static_cast<size_t>(v)]);
+    for (int v : chain(p.flange_back_first, p.flange_back_last)) m.flange_back_nodes.push_back(renum[static_cast<size_t>(v)]);
+    m.contact_node = renum[static_cast<size_t>(loop[anchor[static_cast<size_t>(bd.at_profile[static_cast<size_t>(p.contact)])]])];
+    m.R0 = m.nodes(m.contact_node, 1);
+    m.profile.resize(p.size(), 2);
+    for (int i = 0; i < p.size(); ++i) {
+        m.profile(i, 0) = p.vertices[static_cast<size_t>(i)].z;
+        m.profile(i, 1) = p.vertices[static_cast<size_t>(i)].r;
+    }
+
+    auto q = mesh::quality(m);
+    if (!(q.min_scaled_jacobian > 0)) {
+        int e = q.worst_jacobian_element;
+        throw NumericalError(p.source + ": element " + std::to_string(e + 1) + " near (" +
+                             std::to_string(m.nodes(m.elements(e, 0), 0) * 1e3) + ", " +
+                             std::to_string(m.nodes(m.elements(e, 0), 1) * 1e3) +
+                             ") mm is inverted or degenerate (scaled Jacobian " + std::to_string(q.min_scaled_jacobian) + ")");
+    }
+    if (report) {
+        report->triangles = static_cast<int>(tris.size());
+        report->min_angle_deg = q.min_angle_deg;
+        report->min_scaled_jacobian = q.min_scaled_jacobian;
+        report->boundary = bd.pts;
+    }
+    return m;
+}
+
+}  // namespace ew::geometry

@@ -1,0 +1,35 @@
+// Meshes a validated section profile with quadrilaterals: CGAL constrained Delaunay
+// refinement into triangles (min angle ~20.7 deg), each triangle split into three quads
+// (edge midpoints + centroid), which keeps the mesh conforming and all-quad.
+#pragma once
+#include "geometry/profile.hpp"
+#include "mesh/section_mesh.hpp"
+
+#include <string>
+#include <vector>
+
+namespace ew::geometry {
+
+// Default target quad edge length [mm]: on paper853 it gives 345 Q4 nodes (1035 DOF, 294
+// elements), close to the paper's 1026-DOF section (test_section_mesher checks the count).
+inline constexpr double kDefaultSizeMm = 18.5;
+
+struct MeshOptions {
+    double size = kDefaultSizeMm * 1e-3;  // target quad edge length [m]
+    mesh::ElementType type = mesh::ElementType::Q4;
+};
+
+struct MeshReport {
+    int triangles = 0;
+    double min_angle_deg = 0.0, min_scaled_jacobian = 0.0;
+    // The polygon actually meshed [m]: the profile with curves re-sampled at the mesh
+    // spacing (its vertices lie on the profile). Element areas sum to its area.
+    std::vector<Point> boundary;
+};
+
+// Deterministic: nodes sorted along the longer side of the bounding box, then the other
+// coordinate; elements in CGAL's (single-threaded, deterministic) face order.
+// NumericalError naming the element if one is inverted or degenerate.
+mesh::SectionMesh mesh_section(const Profile& p, const MeshOptions& opt, MeshReport* report = nullptr);
+
+}  // namespace ew::geometry

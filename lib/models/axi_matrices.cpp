@@ -1,0 +1,125 @@
+#include "models/axi_matrices.hpp"
+
+#include "core/errors.hpp"
+
+#include <cmath>
+#include <set>
+
+namespace ew::models {
+namespace {
+
+Eigen::MatrixXd scalar(double v) { return Eigen::MatrixXd::Constant(1, 1, v); }
+
+std::string name_of(const char* base, int h) { return std::string(base) + "_" + std::to_string(h); }
+
+const io::SparseReal& square(const io::MatFile& f, const std::string& name, Eigen::Index n) {
+    const io::SparseReal& A = f.sparse(name);
+    if (A.rows() != n || A.cols() != n)
+        throw DataError(name + ": expected " + std::to_string(n) + "x" + std::to_string(n) + " (3 DOFs x " +
+                        std::to_string(n / 3) + " mesh nodes), got " + std::to_string(A.rows()) + "x" +
+                        std::to_string(A.cols()));
+    for (Eigen::Index k = 0; k < A.nonZeros(); ++k)
+        if (!std::isfinite(A.valuePtr()[k])) throw DataError(name + ": non-finite entry");
+    return A;
+}
+
+Eigen::VectorXd column(const io::MatFile& f, const std::string& name, Eigen::Index n) {
+    const Eigen::MatrixXd& v = f.dense(name);
+    if (v.rows() != n || v.cols() != 1)
+        throw DataError(name + ": expected " + std::to_string(n) + "x1, got " + std::to_string(v.rows()) + "x" +
+                        std::to_string(v.cols()));
+    if (!v.allFinite()) throw DataError(name + ": non-finite entry");
+    return v.col(0);
+}
+
+}  // namespace
+
+const char* to_string(Stiffening s) {
+    switch (s) {
+        case Stiffening::Prestress: return "prestress";
+        case Stiffening::Paper: return "paper";
+        case Stiffening::None: return "none";
+    }
+    return "?";
+}
+
+const char* to_string(Kinematics k) { return k == Kinematics::Exact ? "exact" : "paper"; }
+
+Stiffening parse_stiffening(const std::string& s) {
+    if (s == "prestress") return Stiffening::Prestress;
+    if (s == "paper") return Stiffening::Paper;
+    if (s == "none") return Stiffening::None;
+    throw UsageError("stiffening: expected prestress, paper or none; got '" + s + "'");
+}
+
+Kinematics parse_kinematics(const std::string& s) {
+    if (s == "exact") return Kinematics::Exact;
+    if (s == "paper") return Kinematics::Paper;
+    throw UsageError("kinematics: expected exact or paper; got '" + s + "'");
+}
+
+void put_axi_matrices(io::MatFile& file, const AxiMatrices& m) {
+    std::vector<std::int64_t> hs;
+    for (const auto& kv : m.harmonic) hs.push_back(kv.first);
+    file.set("harmonics", io::IntArray::column(hs));
+    file.set("stiffening", std::string(to_string(m.stiffening)));
+    file.set("kinematics", std::string(to_string(m.kinematics)));
+    file.set("E", scalar(m.material.E));
+    file.set("nu", scalar(m.material.nu));
+    file.set("rho", scalar(m.material.rho));
+    file.set("M", m.M);
+    file.set("SC", m.SC);
+    file.set("Mj", m.Mj);
+    file.set("B1", m.B1);
+    file.set("c", Eigen::MatrixXd(m.c));
+    file.set("u1", Eigen::MatrixXd(m.u1));
+    for (const auto& [h, b] : m.harmonic) {
+        file.set(name_of("K", h), b.K);
+        file.set(name_of("Kg", h), b.Kg);
+        file.set(name_of("B2", h), b.B2);
+        file.set(name_of("Gs", h), b.Gs);
+        file.set(name_of("Ks", h), b.Ks);
+    }
+    mesh::put_section_mesh(file, m.mesh, "mesh_");
+}
+
+AxiMatrices get_axi_matrices(const io::MatFile& file) {
+    AxiMatrices m;
+    m.mesh = mesh::get_section_mesh(file, "mesh_");
+    try {
+        m.stiffening = parse_stiffening(file.text("stiffening"));
+        m.kinematics = parse_kinematics(file.text("kinematics"));
+    } catch (const UsageError& e) {
+        throw DataError(std::string(e.what()) + " (in the axi-matrices file)");
+    }
+    m.material = {file.scalar("E"), file.scalar("nu"), file.scalar("rho")};
+    if (!(std::isfinite(m.material.E) && m.material.E > 0 && std::isfinite(m.material.rho) && m.material.rho > 0 &&
+          m.material.nu > -1 && m.material.nu < 0.5))
+        throw DataError("E, nu, rho: not a valid isotropic material in the axi-matrices file");
+    const Eigen::Index n = 3 * static_cast<Eigen::Index>(m.mesh.num_nodes());
+    m.M = square(file, "M", n);
+    m.SC = square(file, "SC", n);
+    m.Mj = square(file, "Mj", n);
+    m.B1 = square(file, "B1", n);
+    m.c = column(file, "c", n);
+    m.u1 = column(file, "u1", n);
+    const io::IntArray hs = file.ints("harmonics");
+    if (hs.data.empty() || (hs.cols != 1 && hs.rows != 1))
+        throw DataError("harmonics: expected a non-empty column of harmonic numbers");
+    std::set<std::int64_t> seen;
+    for (std::int64_t h : hs.data) {
+        if (h < 0 || h > 200) throw DataError("harmonics: " + std::to_string(h) + " is outside 0..200");
+        if (!seen.insert(h).second) throw DataError("harmonics: " + std::to_string(h) + " listed twice");
+        const int hi = static_cast<int>(h);
+        HarmonicBlocks b;
+        b.K = square(file, name_of("K", hi), n);
+        b.Kg = square(file, name_of("Kg", hi), n);
+        b.B2 = square(file, name_of("B2", hi), n);
+        b.Gs = square(file, name_of("Gs", hi), n);
+        b.Ks = square(file, name_of("Ks", hi), n);
+        m.harmonic.emplace(hi, std::move(b));
+    }
+    return m;
+}
+
+}  // namespace ew::models

@@ -1,0 +1,91 @@
+#include "solve/gyro_common.hpp"
+
+#include "solve/sym_modes.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+namespace ew::solve {
+
+bool is_symmetric(const io::SparseReal& A, double rel_tol) {
+    io::SparseReal T = A.transpose();
+    double scale = A.norm();
+    return (A - T).norm() <= rel_tol * (scale > 0 ? scale : 1.0);
+}
+
+namespace detail {
+
+io::SparseReal assemble_P(const GyroMatrices& m, double Omega, double omega) {
+    io::SparseReal P = *m.K + (Omega * Omega) * *m.Ks + (2.0 * Omega * omega) * *m.Gs - (omega * omega) * *m.M;
+    P.makeCompressed();
+    return P;
+}
+
+void normalise_mode(Eigen::VectorXcd& x, const io::SparseReal& M) {
+    Eigen::Index imax = 0;
+    double amax = -1;
+    for (Eigen::Index i = 0; i < x.size(); ++i) {
+        double a = std::abs(x[i]);
+        if (a > amax * (1.0 + 1e-9)) {
+            amax = a;
+            imax = i;
+        }
+    }
+    if (amax <= 0) return;
+    x *= std::conj(x[imax]) / amax;
+    Eigen::VectorXd xr = x.real(), xi = x.imag();
+    double mn = std::sqrt(xr.dot(M * xr) + xi.dot(M * xi));
+    if (mn > 0) x /= mn;
+}
+
+double error_estimate(const GyroMatrices& m, double Omega, std::complex<double> omega, const Eigen::VectorXcd& x,
+                      const Eigen::SimplicialLLT<io::SparseReal, Eigen::Lower, Eigen::AMDOrdering<int>>& Mllt) {
+    Eigen::VectorXd xr = x.real(), xi = x.imag();
+    const bool real_vector = xi.isZero(0.0);
+    auto apply = [&](const io::SparseReal& A) -> Eigen::VectorXcd {
+        Eigen::VectorXcd y(x.size());
+        y.real() = A * xr;
+        if (real_vector) y.imag().setZero();
+        else y.imag() = A * xi;
+        return y;
+    };
+    Eigen::VectorXcd Kx = apply(*m.K), Ksx = apply(*m.Ks), Gx = apply(*m.Gs), Mx = apply(*m.M);
+    const std::complex<double> g = 2.0 * Omega;
+    Eigen::VectorXcd r = Kx + (Omega * Omega) * Ksx + g * omega * Gx - omega * omega * Mx;
+    Eigen::VectorXcd dP = g * Gx - 2.0 * omega * Mx;
+    std::complex<double> slope = x.dot(dP);  // x^H P'(omega) x
+    Eigen::VectorXd rr = r.real(), ri = r.imag();
+    Eigen::VectorXd sr = Mllt.solve(rr);
+    double rnorm2 = rr.dot(sr);
+    if (!ri.isZero(0.0)) rnorm2 += ri.dot(Mllt.solve(ri));
+    double rnorm = std::sqrt(std::max(0.0, rnorm2));
+    double xnorm = std::sqrt(std::max(0.0, xr.dot(Mx.real()) + xi.dot(Mx.imag())));
+    double s = std::abs(slope);
+    if (s == 0) return std::numeric_limits<double>::infinity();
+    return rnorm * xnorm / s;
+}
+
+int sturm_count(const QuadraticPencil& P, double Omega, const GyroOptions& opt, GyroWorkspace& ws) {
+    P.fill(Omega, opt.omega_max, ws.P);
+    int pos = ws.factor.negatives(ws.P);
+    P.fill(Omega, -opt.omega_max, ws.P);
+    int neg = ws.factor.negatives(ws.P);
+    return pos + neg;
+}
+
+int found_count(const std::vector<GyroRoot>& roots, const GyroOptions& opt) {
+    int n = 0;
+    for (const auto& r : roots)
+        if (std::abs(r.omega.real()) < opt.omega_max) ++n;
+    return n;
+}
+
+void sort_roots(std::vector<GyroRoot>& roots) {
+    std::stable_sort(roots.begin(), roots.end(), [](const GyroRoot& a, const GyroRoot& b) {
+        if (a.omega.real() != b.omega.real()) return a.omega.real() < b.omega.real();
+        return a.omega.imag() < b.omega.imag();
+    });
+}
+
+}  // namespace detail
+}  // namespace ew::solve

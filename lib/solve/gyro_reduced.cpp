@@ -1,0 +1,213 @@
+// Rayleigh-Ritz gyroscopic solver with full-model verification (see gyro_qep.hpp).
+#include "core/errors.hpp"
+#include "solve/gyro_common.hpp"
+#include "solve/sym_modes.hpp"
+
+#include <Eigen/Eigenvalues>
+#include <cmath>
+#include <limits>
+
+namespace ew::solve {
+
+using LLT = Eigen::SimplicialLLT<io::SparseReal, Eigen::Lower, Eigen::AMDOrdering<int>>;
+
+struct GyroscopicSolver::Impl {
+    GyroMatrices m;
+    GyroOptions opt;
+    bool symmetric = false;
+    Eigen::MatrixXd V;           // M-orthonormal basis
+    Eigen::MatrixXd k, ks, gs;   // projections
+    LLT Mllt;
+    std::unique_ptr<QuadraticPencil> pencil;
+
+    void build_basis();
+    std::vector<GyroRoot> reduced_roots(double Omega) const;
+    void refine(GyroRoot& r, double Omega, SymmetricFactorization& f) const;
+};
+
+namespace {
+
+// Modified Gram-Schmidt in the M inner product, twice for stability; columns that are
+// (numerically) in the span of the previous ones are dropped.
+Eigen::MatrixXd m_orthonormalise(const Eigen::MatrixXd& A, const io::SparseReal& M) {
+    Eigen::MatrixXd Q(A.rows(), A.cols());
+    Eigen::Index q = 0;
+    for (Eigen::Index j = 0; j < A.cols(); ++j) {
+        Eigen::VectorXd v = A.col(j);
+        double n0 = std::sqrt(v.dot(M * v));
+        if (n0 == 0) continue;
+        for (int pass = 0; pass < 2; ++pass) {
+            Eigen::VectorXd Mv = M * v;
+            for (Eigen::Index i = 0; i < q; ++i) v -= Q.col(i).dot(Mv) * Q.col(i);
+        }
+        double n1 = std::sqrt(v.dot(M * v));
+        if (n1 < 1e-10 * n0) continue;
+        Q.col(q++) = v / n1;
+    }
+    return Q.leftCols(q);
+}
+
+}  // namespace
+
+void GyroscopicSolver::Impl::build_basis() {
+    const io::SparseReal& K = *m.K;
+    const io::SparseReal& M = *m.M;
+    const double wb = opt.basis_factor * opt.omega_max;
+    SymModes modes = lowest_modes(K, M, wb * wb);
+    // Modal-truncation augmentation: the static response of the modes in (and just above)
+    // the band to the speed-dependent terms carries what the truncated modes would add.
+    const double sigma = -1e-2 * opt.omega_max * opt.omega_max;
+    io::SparseReal Ksh = K - sigma * M;
+    LLT llt(Ksh);
+    if (llt.info() != Eigen::Success) throw NumericalError("K - sigma M not positive definite while building the basis");
+    std::vector<Eigen::VectorXd> aug;
+    const double wa2 = std::pow(1.25 * opt.omega_max, 2);
+    for (Eigen::Index j = 0; j < modes.lambda.size(); ++j) {
+        if (modes.lambda[j] > wa2) break;
+        aug.push_back(llt.solve(*m.Gs * modes.X.col(j)));
+        aug.push_back(llt.solve(*m.Ks * modes.X.col(j)));
+    }
+    Eigen::MatrixXd A(K.rows(), modes.X.cols() + static_cast<Eigen::Index>(aug.size()));
+    A.leftCols(modes.X.cols()) = modes.X;
+    for (size_t j = 0; j < aug.size(); ++j) A.col(modes.X.cols() + static_cast<Eigen::Index>(j)) = aug[j];
+    V = m_orthonormalise(A, M);
+    k = V.transpose() * (K * V);
+    ks = V.transpose() * (*m.Ks * V);
+    gs = V.transpose() * (*m.Gs * V);
+    k = 0.5 * (k + k.transpose()).eval();
+    gs = 0.5 * (gs + gs.transpose()).eval();
+    if (symmetric) ks = 0.5 * (ks + ks.transpose()).eval();
+}
+
+std::vector<GyroRoot> GyroscopicSolver::Impl::reduced_roots(double Omega) const {
+    const Eigen::Index q = V.cols();
+    // nu z = [[0, I], [K0 / s^2, G / s]] z with omega = s nu, z = (x, nu x),
+    // K0 = k + Omega^2 ks, G = 2 Omega gs (the reduced mass is the identity). Scaling by
+    // s = omega_max balances the blocks, which the dense eigen-solver needs for accuracy.
+    const double sc = opt.omega_max;
+    Eigen::MatrixXd C = Eigen::MatrixXd::Zero(2 * q, 2 * q);
+    C.topRightCorner(q, q).setIdentity();
+    C.bottomLeftCorner(q, q) = (k + Omega * Omega * ks) / (sc * sc);
+    C.bottomRightCorner(q, q) = (2.0 * Omega / sc) * gs;
+    Eigen::EigenSolver<Eigen::MatrixXd> es(C, true);
+    if (es.info() != Eigen::Success) throw NumericalError("dense eigen-solution of the reduced gyroscopic problem failed");
+    const Eigen::VectorXcd ev = es.eigenvalues() * sc;
+    Eigen::MatrixXcd Z = es.eigenvectors();
+    std::vector<GyroRoot> roots;
+    for (Eigen::Index i = 0; i < ev.size(); ++i) {
+        if (std::abs(ev[i].real()) > opt.omega_max * (1 + 1e-6)) continue;
+        Eigen::VectorXcd xr = Z.col(i).head(q);
+        Eigen::VectorXcd x = V.cast<std::complex<double>>() * xr;
+        detail::normalise_mode(x, *m.M);
+        GyroRoot r;
+        r.omega = ev[i];
+        bool real_root = std::abs(ev[i].imag()) <= 1e-9 * std::max(std::abs(ev[i].real()), opt.zero_band);
+        if (real_root) {
+            x.imag().setZero();  // a real root has a real mode; drop the rounding
+            // The root of the Rayleigh functional of x in the full model, a + b w - w^2 = 0:
+            // stationary, so its error is second order in the error of x (the dense value
+            // carries the rounding of the reduced solve instead).
+            Eigen::VectorXd xv = x.real();
+            double a = xv.dot(*m.K * xv) + Omega * Omega * xv.dot(*m.Ks * xv);
+            double b = 2.0 * Omega * xv.dot(*m.Gs * xv);
+            double disc = b * b + 4 * a;
+            double w = ev[i].real();
+            if (disc >= 0) {
+                double w1 = 0.5 * (b + std::sqrt(disc)), w2 = 0.5 * (b - std::sqrt(disc));
+                w = std::abs(w1 - w) < std::abs(w2 - w) ? w1 : w2;
+            }
+            r.omega = w;
+        }
+        // Every reduced root, in band or not, bounds the gap of the Ritz estimate.
+        double gap = std::numeric_limits<double>::infinity();
+        for (Eigen::Index j = 0; j < ev.size(); ++j)
+            if (j != i) gap = std::min(gap, std::abs(ev[j] - ev[i]));
+        double e1 = detail::error_estimate(m, Omega, r.omega, x, Mllt);
+        // Floor: the Rayleigh functional itself is evaluated in floating point.
+        const double floor = 1e-13 * std::max(std::abs(r.omega), opt.zero_band);
+        r.error_estimate = std::max(floor, real_root ? std::min(e1, e1 * e1 / gap) : e1);
+        r.gap = gap;
+        r.x = x.real();
+        roots.push_back(std::move(r));
+    }
+    return roots;
+}
+
+// Rayleigh-quotient (Newton) iteration on the full P(omega) for a real root.
+void GyroscopicSolver::Impl::refine(GyroRoot& r, double Omega, SymmetricFactorization& f) const {
+    double w = r.omega.real();
+    Eigen::VectorXd x = r.x;
+    const double g = 2.0 * Omega;
+    for (int it = 0; it < 6; ++it) {
+        try {
+            f.factorize(pencil->at(Omega, w));
+        } catch (const NumericalError&) {
+            break;  // w is an eigenvalue to working precision
+        }
+        Eigen::VectorXd rhs = g * (*m.Gs * x) - 2.0 * w * (*m.M * x);
+        Eigen::VectorXd z = f.solve(rhs);
+        double zn = std::sqrt(z.dot(*m.M * z));
+        if (!(zn > 0) || !std::isfinite(zn)) break;
+        x = z / zn;
+        // Root of the Rayleigh functional a + b w - c w^2 = 0 nearest the current w.
+        double a = x.dot(*m.K * x) + Omega * Omega * x.dot(*m.Ks * x);
+        double b = g * x.dot(*m.Gs * x);
+        double c = 1.0;
+        double disc = b * b + 4 * a * c;
+        if (disc < 0) break;
+        double w1 = (b + std::sqrt(disc)) / (2 * c), w2 = (b - std::sqrt(disc)) / (2 * c);
+        double wn = std::abs(w1 - w) < std::abs(w2 - w) ? w1 : w2;
+        double dw = std::abs(wn - w);
+        w = wn;
+        if (dw <= 1e-3 * opt.rel_tol * std::max(std::abs(w), opt.zero_band)) break;
+    }
+    Eigen::VectorXcd xc = x.cast<std::complex<double>>();
+    detail::normalise_mode(xc, *m.M);
+    double e1 = detail::error_estimate(m, Omega, w, xc, Mllt);
+    double est = std::min(e1, e1 * e1 / r.gap);
+    if (est < r.error_estimate) {
+        r.omega = w;
+        r.x = xc.real();
+        r.error_estimate = est;
+    }
+}
+
+GyroscopicSolver::GyroscopicSolver(const GyroMatrices& m, const GyroOptions& opt) : impl_(std::make_unique<Impl>()) {
+    impl_->m = m;
+    impl_->opt = opt;
+    impl_->symmetric = is_symmetric(*m.Ks) && is_symmetric(*m.K) && is_symmetric(*m.Gs);
+    impl_->Mllt.compute(*m.M);
+    impl_->pencil = std::make_unique<QuadraticPencil>(m);
+    if (impl_->Mllt.info() != Eigen::Success) throw NumericalError("mass matrix is not positive definite");
+    impl_->build_basis();
+}
+
+GyroscopicSolver::~GyroscopicSolver() = default;
+
+Eigen::Index GyroscopicSolver::basis_size() const { return impl_->V.cols(); }
+
+GyroSolution GyroscopicSolver::solve(double Omega, GyroWorkspace& ws) const {
+    const Impl& I = *impl_;
+    GyroSolution sol;
+    sol.roots = I.reduced_roots(Omega);
+    for (auto& r : sol.roots) {
+        bool real_root = r.omega.imag() == 0.0;
+        double tol = I.opt.rel_tol * std::max(std::abs(r.omega.real()), I.opt.zero_band);
+        if (real_root && I.symmetric && r.error_estimate > tol) I.refine(r, Omega, ws.factor);
+    }
+    detail::sort_roots(sol.roots);
+    if (!I.symmetric) return sol;  // no inertia theorem for a non-symmetric stiffening
+    const int want = detail::sturm_count(*I.pencil, Omega, I.opt, ws);
+    sol.sturm_count = want;
+    if (detail::found_count(sol.roots, I.opt) == want) {
+        sol.certified = true;
+        return sol;
+    }
+    // The basis missed something: the unreduced solver is slower but complete.
+    GyroSolution full = solve_full(I.m, Omega, I.opt);
+    full.sturm_count = want;
+    full.certified = detail::found_count(full.roots, I.opt) == want;
+    return full;
+}
+
+}  // namespace ew::solve

@@ -1,0 +1,26 @@
+// Non-rotating modes: K x = lambda M x for all lambda below a bound, by shift-invert
+// Lanczos (Spectra) with a negative shift (free-free bodies have lambda = 0), and a
+// Sturm count that proves none was missed.
+#pragma once
+#include "io/matfile.hpp"
+
+#include <Eigen/Dense>
+
+namespace ew::solve {
+
+struct SymModes {
+    Eigen::VectorXd lambda;  // ascending, omega^2 [rad^2/s^2]
+    Eigen::MatrixXd X;       // M-orthonormal columns, sign-normalised
+    int sturm_count = 0;     // eigenvalues below lambda_max by inertia
+};
+
+// All eigenpairs with lambda < lambda_max (K symmetric PSD, M SPD). `shift` < 0 sets
+// the Lanczos shift (default: -1e-2 * lambda_max, safely below the rigid modes).
+// NumericalError if Lanczos does not converge or finds fewer than the Sturm count.
+SymModes lowest_modes(const io::SparseReal& K, const io::SparseReal& M, double lambda_max);
+
+// Makes eigenvectors canonical so that results are reproducible bit for bit: the
+// entry of largest magnitude (first such index) is made positive.
+void normalise_sign(Eigen::Ref<Eigen::VectorXd> x);
+
+}  // namespace ew::solve

@@ -1,0 +1,21 @@
+include(GoogleTest)
+
+# Unit and verification tests: one GoogleTest executable per file in tests/unit/.
+file(GLOB EW_UNIT_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/unit/*.cpp)
+foreach(src ${EW_UNIT_TESTS})
+  get_filename_component(name ${src} NAME_WE)
+  add_executable(${name} ${src})
+  target_link_libraries(${name} PRIVATE eulerwheel GTest::gtest_main)
+  target_compile_definitions(${name} PRIVATE EW_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data")
+  set_target_properties(${name} PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/tests)
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES LABELS unit)
+endforeach()
+
+# Command-line tests: each script runs the tools the way users do.
+file(GLOB EW_CLI_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cli/*.sh)
+foreach(script ${EW_CLI_TESTS})
+  get_filename_component(name ${script} NAME_WE)
+  add_test(NAME cli.${name} COMMAND bash ${script})
+  set_tests_properties(cli.${name} PROPERTIES LABELS cli
+    ENVIRONMENT "EW_BIN=${CMAKE_BINARY_DIR}/bin;EW_SRC=${CMAKE_SOURCE_DIR};LANG=C;LC_ALL=C")
+endforeach()

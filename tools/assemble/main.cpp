@@ -1,0 +1,116 @@
+// assemble: a section mesh -> the Eulerian matrices of Model 3 (axisymmetric harmonics).
+#include "cli/tool.hpp"
+#include "core/errors.hpp"
+#include "io/container.hpp"
+#include "mesh/section_mesh.hpp"
+#include "models/axi_assembly.hpp"
+#include "models/axi_matrices.hpp"
+
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+
+namespace {
+
+std::string fmt(double v, const char* f = "%.4g") {
+    char b[64];
+    std::snprintf(b, sizeof b, f, v);
+    return b;
+}
+
+double material_value(const ew::cli::Args& a, const std::string& name, bool positive) {
+    const double v = a.real(name, -1e300, 1e300);
+    if (positive && !(v > 0)) throw ew::UsageError("--" + name + ": must be > 0; got " + a.str(name));
+    return v;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+    ew::cli::Spec spec;
+    spec.name = "assemble";
+    spec.purpose = "build the Eulerian matrices of a rotating wheel from its section mesh";
+    spec.synopsis =
+        "assemble [--model axi] [--harmonics A:B|LIST] [--stiffening prestress|paper|none]\n"
+        "         [--kinematics exact|paper] [--E PA] [--nu X] [--rho KG_M3] [-i MESH] [-o FILE]";
+    spec.description =
+        "  Reads a section-mesh container (profile2mesh) and writes an axi-matrices container:\n"
+        "  per Fourier harmonic h the blocks of (K_h + Omega^2 Ks_h + 2 Omega omega Gs_h\n"
+        "  - omega^2 M) V = 0, in the real form W = T V (T = diag(1, i, 1) per node; see\n"
+        "  lib/models/axi_matrices.hpp for every variable), plus M, SC, Mj, B1, the centrifugal\n"
+        "  load c, the static prestress displacement u1 (K_0 u1 = c at Omega = 1), the material,\n"
+        "  the choices below and the mesh (mesh_*). SI units.\n"
+        "\n"
+        "  --stiffening (the Omega^2 term Ks):\n"
+        "    prestress  Kg - B2: geometric stiffness of the centrifugal prestress minus the\n"
+        "               kinematic softening. The default: it is the consistent linearisation\n"
+        "               (rigid translations and spin stay at 0 Hz, the free rotor's tilt\n"
+        "               frequency is Omega Ip/It), as in rotating-frame rotordynamics codes.\n"
+        "    paper      B1 - B2: eq. (53) of Baeza et al. as published (B1 not symmetric).\n"
+        "    none       -B2: kinematics alone (makes the spin mode unstable).\n"
+        "  --kinematics (the theta-derivative of cylindrical components):\n"
+        "    exact      includes the turning of the basis vectors (the default: Coriolis\n"
+        "               coupling of in-plane components, rigid translations at 0 Hz).\n"
+        "    paper      the literal eq. (47)/(54): Gs = h M, B2 = h^2 M (for comparison).\n"
+        "  Kg and u1 are written whatever the choice, so variants can be compared from one file.\n"
+        "\n"
+        "  Nodes on the axis (r = 0) need regularity conditions that are not implemented yet:\n"
+        "  such meshes are refused. Full Gauss integration (2x2 Q4, 3x3 Q8). Harmonics are\n"
+        "  assembled in parallel (--threads); the bytes do not depend on the thread count.\n"
+        "  -v prints DOFs, harmonics and times.";
+    spec.options = {
+        {"model", 0, "axi", "model: axi (axisymmetric harmonics); fe3d and modal are planned", "axi"},
+        {"harmonics", 0, "A:B|LIST", "harmonics h to build: a range A:B or a list 0,2,5 (0..200)", "0:10"},
+        {"stiffening", 0, "NAME", "Omega^2 stiffening: prestress, paper or none", "prestress"},
+        {"kinematics", 0, "NAME", "theta-derivative: exact or paper", "exact"},
+        {"E", 0, "PA", "Young's modulus [Pa]", "210e9"},
+        {"nu", 0, "X", "Poisson's ratio, -1 < nu < 0.5", "0.3"},
+        {"rho", 0, "KG_M3", "density [kg/m^3]", "7850"},
+    };
+    spec.examples = {
+        {"profile2mesh | assemble > wheel.axi.mat", "the built-in wheel, harmonics 0..10, prestress, exact"},
+        {"profile2mesh | assemble --harmonics 0:4 -v | matinfo", "harmonics 0..4, with sizes and times"},
+        {"profile2mesh --order 2 | assemble --harmonics 0,2,5 --stiffening paper --kinematics paper -o paper.axi.mat",
+         "Q8 mesh, the paper's literal equations, three harmonics"},
+    };
+    spec.reads_input = true;
+    return ew::cli::run(argc, argv, spec, [](ew::cli::Context& ctx) {
+        using Clock = std::chrono::steady_clock;
+        const auto& a = ctx.args();
+        const std::string model = a.choice("model", {"axi", "fe3d", "modal"});
+        if (model == "fe3d") throw ew::UsageError("not implemented yet: --model fe3d is planned (issue 3)");
+        if (model == "modal")
+            throw ew::UsageError("not implemented yet: --model modal is planned (it reduces --model fe3d)");
+        const std::vector<int> harmonics = ew::models::parse_harmonics(a.str("harmonics"));
+        const auto stiffening = ew::models::parse_stiffening(a.choice("stiffening", {"prestress", "paper", "none"}));
+        const auto kinematics = ew::models::parse_kinematics(a.choice("kinematics", {"exact", "paper"}));
+        ew::models::Material mat;
+        mat.E = material_value(a, "E", true);
+        mat.nu = material_value(a, "nu", false);
+        if (!(mat.nu > -1 && mat.nu < 0.5)) throw ew::UsageError("--nu: must be in (-1, 0.5); got " + a.str("nu"));
+        mat.rho = material_value(a, "rho", true);
+
+        const auto t0 = Clock::now();
+        const ew::io::MatFile in = ctx.read_container();
+        ew::io::expect_kind(in, "section-mesh", ctx.input_name());
+        const ew::mesh::SectionMesh mesh = ew::mesh::get_section_mesh(in);
+        const auto t1 = Clock::now();
+        const ew::models::AxiMatrices m =
+            ew::models::assemble_axi(mesh, mat, harmonics, stiffening, kinematics, ctx.threads());
+        const auto t2 = Clock::now();
+
+        ew::io::MatFile out = ew::io::make_container(
+            "axi-matrices", "SI: m, kg, s, N, Pa; blocks per harmonic in the real form W = T V", ctx.provenance(), &in);
+        ew::models::put_axi_matrices(out, m);
+        auto ms = [](Clock::duration d) { return fmt(std::chrono::duration<double, std::milli>(d).count(), "%.1f"); };
+        ctx.detail(std::to_string(mesh.num_nodes()) + " nodes, " + std::to_string(mesh.num_elements()) + " " +
+                   ew::mesh::to_string(mesh.type) + " elements, " + std::to_string(3 * mesh.num_nodes()) +
+                   " DOF per harmonic; harmonics " + a.str("harmonics") + " (" + std::to_string(harmonics.size()) +
+                   "); stiffening " + ew::models::to_string(stiffening) + ", kinematics " +
+                   ew::models::to_string(kinematics));
+        ctx.detail("read " + ms(t1 - t0) + " ms, assembled " + ms(t2 - t1) + " ms on " +
+                   std::to_string(ctx.threads()) + " thread(s); max prestress displacement " +
+                   fmt(m.u1.cwiseAbs().maxCoeff(), "%.4g") + " m per (rad/s)^2");
+        ctx.write_container(out);
+    });
+}

@@ -1,0 +1,49 @@
+// matinfo: what a container holds, or (--dump) all of it as lossless text.
+#include "cli/tool.hpp"
+#include "core/errors.hpp"
+#include "io/mat_text.hpp"
+
+int main(int argc, char** argv) {
+    ew::cli::Spec spec;
+    spec.name = "matinfo";
+    spec.purpose = "summarise or dump an eulerwheel container (MAT-file) as text";
+    spec.synopsis = "matinfo [--dump [--var NAME]] [-i FILE | FILE]";
+    spec.description =
+        "  Without options, prints the kind, tool, version and command that wrote the file, then\n"
+        "  one line per variable: name, class (double, complex, sparse, sparse complex, int64,\n"
+        "  char), size, nnz of sparse matrices and the first line of texts.\n"
+        "  --dump prints every value (%.17g; sparse as 1-based 'row col value' triplets; texts\n"
+        "  quoted), so two files hold the same content exactly when their dumps are equal.\n"
+        "  Reads any MAT v5 file with numeric, sparse and char variables (MATLAB, Octave -v6/-v7,\n"
+        "  scipy.io.savemat), from a file or stdin.";
+    spec.options = {
+        {"dump", 0, "", "print every value losslessly instead of the summary", ""},
+        {"var", 0, "NAME", "with --dump: only this variable", ""},
+    };
+    spec.examples = {
+        {"profile2mesh --builtin | matinfo", "what the section mesher writes"},
+        {"profile2mesh --builtin | matinfo --dump --var R0", "the nominal rolling radius, exactly"},
+    };
+    spec.max_positional = 1;
+    return ew::cli::run(argc, argv, spec, [](ew::cli::Context& ctx) {
+        const auto& a = ctx.args();
+        if (a.given("var") && !a.flag("dump")) throw ew::UsageError("--var NAME needs --dump");
+        ew::io::MatFile f;
+        std::string source;
+        if (!a.positional().empty()) {
+            if (a.given("input")) throw ew::UsageError("give the file either with -i or as an argument, not both");
+            source = a.positional()[0] == "-" ? "stdin" : a.positional()[0];
+            f = ctx.read_container_file(a.positional()[0]);
+        } else {
+            source = ctx.input_name();
+            f = ctx.read_container();
+        }
+        if (a.flag("dump")) {
+            std::vector<std::string> only;
+            if (a.given("var")) only.push_back(a.str("var"));
+            ctx.write_text(ew::io::dump_text(f, only, source));
+        } else {
+            ctx.write_text(ew::io::summary_text(f));
+        }
+    });
+}

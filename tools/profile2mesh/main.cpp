@@ -1,0 +1,135 @@
+// profile2mesh: a wheel section (built-in wheel or text profile) -> quadrilateral mesh.
+#include "cli/tool.hpp"
+#include "core/errors.hpp"
+#include "geometry/builtin_wheel.hpp"
+#include "geometry/section_mesher.hpp"
+#include "io/container.hpp"
+#include "mesh/section_mesh.hpp"
+
+#include <cerrno>
+#include <cstring>
+#include <fstream>
+#include <iostream>
+#include <sstream>
+#include <unistd.h>
+
+namespace g = ew::geometry;
+
+namespace {
+
+std::string fmt(double v, const char* f = "%.4g") {
+    char b[64];
+    std::snprintf(b, sizeof b, f, v);
+    return b;
+}
+
+g::Profile text_profile(ew::cli::Context& ctx, const g::ParseOptions& po, std::vector<std::string>& notes) {
+    const auto& a = ctx.args();
+    std::string path = a.given("profile") ? a.str("profile") : a.str("input");
+    if (path == "-" || path.empty()) {
+        if (isatty(STDIN_FILENO)) throw ew::UsageError("--profile -: stdin is a terminal; pipe a profile in");
+        return g::parse_profile(std::cin, "stdin", po, &notes);
+    }
+    std::ifstream in(path);
+    if (!in) throw ew::DataError("cannot open profile " + path + ": " + std::strerror(errno));
+    return g::parse_profile(in, path, po, &notes);
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+    ew::cli::Spec spec;
+    spec.name = "profile2mesh";
+    spec.purpose = "mesh a wheel cross-section (built-in wheel or text profile) with quadrilaterals";
+    spec.synopsis = "profile2mesh [--wheel NAME | -i FILE | --profile FILE|-] [--size MM] [--order 1|2] [-o FILE]";
+    spec.description =
+        "  Writes a section-mesh container (SI units, m): nodes (z, r), Q4 or Q8 elements\n"
+        "  counter-clockwise in (z, r), the running-surface nodes, the flange-back nodes, the\n"
+        "  contact node and R0 (its radius), and the validated profile polygon.\n"
+        "\n"
+        "  Source of the section: a text profile when -i FILE or --profile FILE is given\n"
+        "  (--profile - reads stdin); otherwise the built-in wheel --wheel NAME, read from\n"
+        "  share/eulerwheel/wheels/NAME.wheel (default paper853: an 853 mm monobloc wheel with an\n"
+        "  S1002 tread, see that directory's README.md). stdin is never read implicitly.\n"
+        "\n"
+        "  Text profile: one vertex 'z r' per line (mm, or m with --units m), '#' comments,\n"
+        "  blank lines ignored; the polygon closes itself (repeating the first vertex is fine),\n"
+        "  either orientation. 'arc ZC RC' between two vertices makes that edge the minor\n"
+        "  circular arc centred at (ZC, RC) (after the last vertex: the closing edge).\n"
+        "  'contact Z R' names the contact point (it must lie on the boundary). The profile must\n"
+        "  be a simple polygon with r >= 0 (points on the axis are accepted).\n"
+        "  Running surface of a text profile: the longest chain of edges along which z decreases\n"
+        "  counter-clockwise (outward normal pointing away from the axis) through the outermost\n"
+        "  vertex. Contact point without a 'contact' line: the outermost-radius point of that\n"
+        "  chain nearest its middle (the middle of a flat top edge). Flange-back nodes: only the\n"
+        "  built-in wheels have them (z = 0 face).\n"
+        "\n"
+        "  Meshing: CGAL constrained Delaunay refinement (min angle 20.7 deg, edges <= 2 x\n"
+        "  --size), every triangle split into 3 quadrilaterals (all-quad, conforming); Q8 adds\n"
+        "  mid-side nodes. Curves are re-sampled at the mesh spacing (vertices on the curve). The\n"
+        "  default --size gives paper853 345 nodes (1035 DOF at 3 per node) with Q4, close to\n"
+        "  the paper's 1026-DOF section; with --order 2, 983 nodes.\n"
+        "  -v prints nodes, elements, DOF, min angle and min scaled Jacobian.";
+    spec.options = {
+        {"wheel", 0, "NAME", "built-in wheel (share/eulerwheel/wheels/NAME.wheel)", "paper853"},
+        {"builtin", 0, "", "use the built-in wheel (the default unless -i/--profile is given)", ""},
+        {"profile", 0, "FILE", "read a text profile from FILE ('-' = stdin); same as -i FILE", ""},
+        {"units", 0, "mm|m", "units of a text profile's coordinates", "mm"},
+        {"size", 0, "MM", "target element edge length in mm", fmt(g::kDefaultSizeMm)},
+        {"order", 0, "1|2", "1: Q4 elements, 2: Q8 (serendipity) elements", "1"},
+    };
+    spec.examples = {
+        {"profile2mesh > wheel.mesh.mat", "the built-in 853 mm wheel, paper-size Q4 mesh (345 nodes)"},
+        {"profile2mesh --order 2 --size 8 | matinfo", "a finer Q8 mesh, summarised"},
+        {"printf '0 100\\n20 100\\n20 400\\n0 400\\n' > disk.txt && profile2mesh -i disk.txt -o disk.mesh.mat",
+         "a flat annular disk 20 mm thick from r = 100 to 400 mm"},
+        {"printf '0 0.3\\n0.1 0.3\\n0.1 0.4\\narc 0.05 0.35\\n0 0.4\\n' | profile2mesh --profile - --units m -v > crown.mesh.mat",
+         "a rim with a circular crown, in metres, from stdin"},
+    };
+    spec.reads_input = true;
+    return ew::cli::run(argc, argv, spec, [](ew::cli::Context& ctx) {
+        const auto& a = ctx.args();
+        const bool from_text = a.given("input") || a.given("profile");
+        if (a.given("input") && a.given("profile"))
+            throw ew::UsageError("give the text profile with -i FILE or --profile FILE, not both");
+        if (from_text && (a.given("wheel") || a.flag("builtin")))
+            throw ew::UsageError("--wheel/--builtin and a text profile (-i/--profile) exclude each other");
+        if (!from_text && a.given("units"))
+            throw ew::UsageError("--units applies to text profiles (-i/--profile); built-in wheels are in mm");
+        const double size = a.real("size", 0.05, 1000.0) * 1e-3;
+        const long order = a.integer("order", 1, 2);
+        const double spacing = std::min(size / 2, 2e-3);
+
+        std::vector<std::string> notes;
+        g::Profile prof;
+        if (from_text) {
+            g::ParseOptions po;
+            po.units = a.choice("units", {"mm", "m"}) == "m" ? g::LengthUnit::m : g::LengthUnit::mm;
+            po.arc_spacing = spacing;
+            prof = text_profile(ctx, po, notes);
+        } else {
+            prof = g::builtin_wheel(a.str("wheel"), spacing);
+        }
+        for (auto& n : notes) ctx.detail(n);
+
+        g::MeshOptions mo;
+        mo.size = size;
+        mo.type = order == 2 ? ew::mesh::ElementType::Q8 : ew::mesh::ElementType::Q4;
+        g::MeshReport rep;
+        ew::mesh::SectionMesh m = g::mesh_section(prof, mo, &rep);
+
+        ctx.detail(prof.source + ": " + std::to_string(prof.size()) + " profile vertices, area " +
+                   fmt(prof.area() * 1e6, "%.6g") + " mm^2, R0 = " + fmt(m.R0 * 1e3, "%.6g") + " mm");
+        ctx.detail(std::to_string(m.num_nodes()) + " nodes, " + std::to_string(m.num_elements()) + " " +
+                   ew::mesh::to_string(m.type) + " elements (from " + std::to_string(rep.triangles) +
+                   " triangles), " + std::to_string(3 * m.num_nodes()) + " DOF; min angle " +
+                   fmt(rep.min_angle_deg, "%.1f") + " deg, min scaled Jacobian " + fmt(rep.min_scaled_jacobian, "%.3f"));
+        ctx.detail(std::to_string(m.tread_nodes.size()) + " tread nodes, " + std::to_string(m.flange_back_nodes.size()) +
+                   " flange-back nodes, contact node " + std::to_string(m.contact_node + 1) + " at z = " +
+                   fmt(m.nodes(m.contact_node, 0) * 1e3, "%.6g") + " mm");
+
+        ew::io::MatFile file = ew::io::make_container("section-mesh", "SI: m", ctx.provenance());
+        ew::mesh::put_section_mesh(file, m);
+        ctx.write_container(file);
+    });
+}
