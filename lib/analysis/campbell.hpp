@@ -23,7 +23,7 @@ struct CampbellSpec {
     double fmax_hz = 5000;
     Frame frame = Frame::Fixed;
     int threads = 1;
-    double basis_factor = 2.0;
+    double basis_factor = 3.0;
     double rel_tol = 1e-7;          // accuracy wanted of every root (see solve::GyroOptions)
     bool full_solver = false;       // unreduced Arnoldi for every point (reference, slow)
     bool keep_vectors = true;

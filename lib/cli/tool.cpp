@@ -264,6 +264,9 @@ void Context::write_bytes(const std::string& bytes, bool binary) {
             throw UsageError("refusing to write a binary container to a terminal; redirect stdout or give -o FILE");
         std::cout.write(bytes.data(), static_cast<std::streamsize>(bytes.size()));
         std::cout.flush();
+        // A reader that stopped early (`| head`) is not an error: end quietly, as the
+        // default SIGPIPE action would (also when the parent ignores SIGPIPE).
+        if (!std::cout && errno == EPIPE) std::_Exit(141);
         if (!std::cout) throw std::runtime_error("cannot write to stdout");
         return;
     }

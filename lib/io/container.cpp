@@ -48,10 +48,16 @@ MatFile make_container(const std::string& kind, const std::string& units, const 
     return f;
 }
 
+namespace {
+std::string article(const std::string& noun) {
+    return (!noun.empty() && std::string("aeiou").find(noun[0]) != std::string::npos) ? "an " : "a ";
+}
+}  // namespace
+
 void expect_kind(const MatFile& file, const std::string& expected, const std::string& source) {
     std::string k = kind_of(file, source);
     if (k != expected)
-        throw DataError("expected a " + expected + " " + where(source) + ", got kind '" + k + "' (" +
+        throw DataError("expected " + article(expected) + expected + " " + where(source) + ", got kind '" + k + "' (" +
                         written_by(file) + ")");
 }
 
@@ -63,7 +69,7 @@ std::string expect_kind_of(const MatFile& file, const std::vector<std::string>& 
     std::string list;
     for (std::size_t i = 0; i < allowed.size(); ++i)
         list += (i == 0 ? "" : i + 1 == allowed.size() ? " or " : ", ") + allowed[i];
-    throw DataError("expected a " + list + " container " + where(source) + ", got kind '" + k + "' (" +
+    throw DataError("expected " + article(list) + list + " container " + where(source) + ", got kind '" + k + "' (" +
                     written_by(file) + ")");
 }
 

@@ -5,7 +5,9 @@
 #include <zlib.h>
 
 #include <algorithm>
+#include <cstdlib>
 #include <cstring>
+#include <new>
 #include <istream>
 
 namespace ew::io::detail {
@@ -24,16 +26,42 @@ void ByteSource::read_exact(void* dst, std::size_t n, const std::string& what) {
                      " after " + std::to_string(got));
 }
 
-std::vector<unsigned char> ByteSource::read_chunked(std::uint64_t n, const std::string& what) {
+RawBytes::RawBytes(const unsigned char* p, std::size_t n) {
+    reserve(n);
+    if (n) std::memcpy(p_, p, n);
+    n_ = n;
+}
+
+RawBytes::~RawBytes() { std::free(p_); }
+
+RawBytes& RawBytes::operator=(RawBytes&& o) noexcept {
+    if (this != &o) {
+        std::free(p_);
+        p_ = o.p_;
+        n_ = o.n_;
+        o.p_ = nullptr;
+        o.n_ = 0;
+    }
+    return *this;
+}
+
+void RawBytes::reserve(std::size_t n) {
+    void* q = std::realloc(p_, std::max<std::size_t>(n, 1));
+    if (!q) throw std::bad_alloc();
+    p_ = static_cast<unsigned char*>(q);
+}
+
+RawBytes ByteSource::read_chunked(std::uint64_t n, const std::string& what) {
     constexpr std::uint64_t kFirstChunk = 1u << 20;
     std::uint64_t at = offset_;
-    std::vector<unsigned char> buf;
-    while (buf.size() < n) {
+    RawBytes buf;
+    while (buf.n_ < n) {
         // Grow geometrically, but only after the previous chunk has really arrived.
-        std::uint64_t want = std::min<std::uint64_t>(n - buf.size(), std::max<std::uint64_t>(kFirstChunk, buf.size()));
-        std::size_t old = buf.size();
-        buf.resize(old + static_cast<std::size_t>(want));
-        std::size_t got = read(buf.data() + old, static_cast<std::size_t>(want));
+        std::uint64_t want = std::min<std::uint64_t>(n - buf.n_, std::max<std::uint64_t>(kFirstChunk, buf.n_));
+        std::size_t old = buf.n_;
+        buf.reserve(old + static_cast<std::size_t>(want));
+        std::size_t got = read(buf.p_ + old, static_cast<std::size_t>(want));
+        buf.n_ = old + got;
         if (got < want)
             fail(at, "truncated: " + what + " needs " + std::to_string(n) + " bytes, " + end_phrase() +
                          " after " + std::to_string(old + got));

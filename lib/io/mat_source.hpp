@@ -13,6 +13,30 @@
 
 namespace ew::io::detail {
 
+// Bytes in malloc'd memory grown with realloc: large blocks grow by remapping pages
+// instead of copying, and nothing is zero-filled before the data arrives.
+class RawBytes {
+public:
+    RawBytes() = default;
+    RawBytes(const unsigned char* p, std::size_t n);
+    ~RawBytes();
+    RawBytes(RawBytes&& o) noexcept : p_(o.p_), n_(o.n_) { o.p_ = nullptr; o.n_ = 0; }
+    RawBytes& operator=(RawBytes&& o) noexcept;
+    RawBytes(const RawBytes&) = delete;
+    RawBytes& operator=(const RawBytes&) = delete;
+
+    const unsigned char* data() const { return p_; }
+    std::size_t size() const { return n_; }
+    const unsigned char* begin() const { return p_; }
+    const unsigned char* end() const { return p_ + n_; }
+
+private:
+    friend class ByteSource;
+    unsigned char* p_ = nullptr;
+    std::size_t n_ = 0;
+    void reserve(std::size_t n);
+};
+
 class ByteSource {
 public:
     explicit ByteSource(std::string name) : name_(std::move(name)) {}
@@ -37,7 +61,7 @@ public:
     void read_exact(void* dst, std::size_t n, const std::string& what);
     // n bytes into a buffer that grows with the data actually delivered, so a corrupt
     // size cannot make us allocate more than about twice what the input really holds.
-    std::vector<unsigned char> read_chunked(std::uint64_t n, const std::string& what);
+    RawBytes read_chunked(std::uint64_t n, const std::string& what);
     void skip(std::uint64_t n, const std::string& what);
 
 protected:

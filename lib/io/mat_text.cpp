@@ -3,6 +3,7 @@
 #include "core/errors.hpp"
 
 #include <cerrno>
+#include <charconv>
 #include <cmath>
 #include <cstdint>
 #include <cstdio>
@@ -67,6 +68,13 @@ std::string quote(const std::string& s) {
         }
     }
     return q + "\"";
+}
+
+// The shortest text that reads back as x: the summary is for people.
+std::string shortest(double x) {
+    char b[64];
+    auto r = std::to_chars(b, b + sizeof b, x);
+    return std::string(b, r.ptr);
 }
 
 std::string size_text(const Value& v) {
@@ -138,6 +146,9 @@ std::string summary_text(const MatFile& file) {
         if (auto* s = std::get_if<SparseReal>(&v.value)) size += "  nnz " + std::to_string(s->nonZeros());
         if (auto* s = std::get_if<SparseComplex>(&v.value)) size += "  nnz " + std::to_string(s->nonZeros());
         line += size;
+        std::string pad(size.size() < 12 ? 12 - size.size() : 1, ' ');
+        if (auto* m = std::get_if<Eigen::MatrixXd>(&v.value); m && m->size() == 1) line += pad + shortest((*m)(0, 0));
+        if (auto* a = std::get_if<IntArray>(&v.value); a && a->data.size() == 1) line += pad + std::to_string(a->data[0]);
         if (auto* s = std::get_if<std::string>(&v.value)) {
             std::size_t nl = s->find('\n');
             std::string first = s->substr(0, nl);
@@ -149,7 +160,7 @@ std::string summary_text(const MatFile& file) {
                 while (cut > 0 && (static_cast<unsigned char>(first[cut]) & 0xC0) == 0x80) --cut;
                 first = first.substr(0, cut) + "...";
             }
-            line += std::string(size.size() < 12 ? 12 - size.size() : 1, ' ') + quote(first);
+            line += pad + quote(first);
             if (more) line += " (+" + std::to_string(more) + (more == 1 ? " line)" : " lines)");
         }
         o << line << '\n';

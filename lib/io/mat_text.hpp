@@ -17,7 +17,8 @@ std::string class_word(const Value& v);
 std::pair<Eigen::Index, Eigen::Index> value_size(const Value& v);
 
 // Provenance lines (kind, tool, version, command, when present), then one line per
-// variable: name, class, size, nnz for sparse, the first line of a text.
+// variable: name, class, size, nnz for sparse, the value of a 1x1 real or integer, the
+// first line of a text.
 std::string summary_text(const MatFile& file);
 
 // The lossless dump; `only` restricts it to the named variables (DataError naming

@@ -25,6 +25,7 @@ namespace {
 static_assert(std::endian::native == std::endian::little, "the MAT-file code assumes a little-endian host");
 
 using detail::ByteSource;
+using detail::RawBytes;
 
 // Data types.
 enum : std::uint32_t {
@@ -184,9 +185,9 @@ public:
     }
 
     // The data of a tag just read, with its padding consumed.
-    std::vector<unsigned char> data(const Tag& t, const std::string& what) {
-        if (t.small) return {t.small_data, t.small_data + t.nbytes};
-        std::vector<unsigned char> d = src_.read_chunked(t.nbytes, var() + ": " + what);
+    RawBytes data(const Tag& t, const std::string& what) {
+        if (t.small) return RawBytes(t.small_data, t.nbytes);
+        RawBytes d = src_.read_chunked(t.nbytes, var() + ": " + what);
         left_ -= t.nbytes;
         // Some writers omit the padding of the last sub-element; accept what fits.
         std::uint64_t pad = std::min<std::uint64_t>(pad8(t.nbytes) - t.nbytes, left_);
@@ -196,7 +197,7 @@ public:
     }
 
     // Numeric sub-element holding `count` values.
-    std::vector<unsigned char> numeric(std::uint64_t count, const std::string& what, std::uint32_t& type,
+    RawBytes numeric(std::uint64_t count, const std::string& what, std::uint32_t& type,
                                        std::uint64_t* at = nullptr) {
         Tag t = tag(what);
         if (at) *at = t.at;
@@ -212,7 +213,7 @@ public:
     void end() {
         if (left_ > 0) {
             std::uint64_t at = src_.offset();
-            std::vector<unsigned char> rest = src_.read_chunked(left_, var() + ": trailing bytes");
+            RawBytes rest = src_.read_chunked(left_, var() + ": trailing bytes");
             left_ = 0;
             if (std::any_of(rest.begin(), rest.end(), [](unsigned char c) { return c != 0; }))
                 fail(at, var() + ": " + std::to_string(rest.size()) + " unexpected bytes after its data");
@@ -227,7 +228,7 @@ private:
 };
 
 // Converts stored values of any numeric type to double.
-void to_double(const std::vector<unsigned char>& raw, std::uint32_t type, double* out) {
+void to_double(const RawBytes& raw, std::uint32_t type, double* out) {
     const unsigned char* p = raw.data();
     std::size_t n = raw.size() / numeric_size(type);
     switch (type) {
@@ -247,7 +248,7 @@ void to_double(const std::vector<unsigned char>& raw, std::uint32_t type, double
 
 // Converts stored values to int64; returns the index of the first value that is not an
 // integer in range, or -1.
-std::int64_t to_int64(const std::vector<unsigned char>& raw, std::uint32_t type, std::int64_t* out) {
+std::int64_t to_int64(const RawBytes& raw, std::uint32_t type, std::int64_t* out) {
     const unsigned char* p = raw.data();
     std::size_t n = raw.size() / numeric_size(type);
     auto from_real = [&](double v, std::size_t i) {
@@ -299,7 +300,7 @@ Value read_char(MatrixReader& r, Eigen::Index rows, Eigen::Index cols, bool comp
         r.data(t, "char data");
         return std::string();
     }
-    std::vector<unsigned char> d = r.data(t, "char data");
+    RawBytes d = r.data(t, "char data");
     // One entry per MATLAB character (UTF-16 code units for 16-bit data, code points otherwise).
     std::vector<std::uint32_t> units;
     bool utf16 = false;
@@ -359,7 +360,7 @@ Value read_dense(MatrixReader& r, std::uint32_t cls, bool complex, bool logical,
     if (is_int) {
         if (complex) r.fail(r.pos(), r.var() + ": complex " + class_name(cls) + " arrays are not supported");
         (void)logical;  // logical arrays are uint8 0/1: integers like any other
-        std::vector<unsigned char> raw = r.numeric(numel, "real part", type, &at);
+        RawBytes raw = r.numeric(numel, "real part", type, &at);
         IntArray a;
         a.rows = rows;
         a.cols = cols;
@@ -370,7 +371,7 @@ Value read_dense(MatrixReader& r, std::uint32_t cls, bool complex, bool logical,
                            ") is not an integer that fits int64");
         return a;
     }
-    std::vector<unsigned char> re = r.numeric(numel, "real part", type);
+    RawBytes re = r.numeric(numel, "real part", type);
     if (!complex) {
         Eigen::MatrixXd m(rows, cols);
         to_double(re, type, m.data());
@@ -379,94 +380,117 @@ Value read_dense(MatrixReader& r, std::uint32_t cls, bool complex, bool logical,
     std::vector<double> a(numel), b(numel);
     to_double(re, type, a.data());
     re = {};
-    std::vector<unsigned char> im = r.numeric(numel, "imaginary part", type);
+    RawBytes im = r.numeric(numel, "imaginary part", type);
     to_double(im, type, b.data());
     Eigen::MatrixXcd m(rows, cols);
     for (std::uint64_t k = 0; k < numel; ++k) m.data()[k] = cdouble(a[k], b[k]);
     return m;
 }
 
-std::vector<std::int64_t> read_index(MatrixReader& r, const std::string& what, std::uint64_t& at) {
+// Sparse indices as int (Eigen's index type); refuses values outside int32.
+std::vector<int> read_index(MatrixReader& r, const std::string& what, std::uint64_t& at) {
     Tag t = r.tag(what);
     at = t.at;
     unsigned sz = numeric_size(t.type);
     if (sz == 0 || t.type == miDOUBLE || t.type == miSINGLE)
         r.fail(t.at, r.var() + ": sparse " + what + " has data type " + type_name(t.type) + ", expected integers");
     if (t.nbytes % sz) r.fail(t.at, r.var() + ": sparse " + what + " byte count is not a multiple of " + std::to_string(sz));
-    std::vector<unsigned char> raw = r.data(t, what);
-    std::vector<std::int64_t> v(raw.size() / sz);
-    if (to_int64(raw, t.type, v.data()) >= 0) r.fail(t.at, r.var() + ": sparse " + what + " out of range");
+    RawBytes raw = r.data(t, what);
+    std::vector<int> v(raw.size() / sz);
+    if (t.type == miINT32) {
+        if (!v.empty()) std::memcpy(v.data(), raw.data(), raw.size());
+        return v;
+    }
+    std::vector<std::int64_t> wide(v.size());
+    if (to_int64(raw, t.type, wide.data()) >= 0) r.fail(t.at, r.var() + ": sparse " + what + " out of range");
+    for (std::size_t k = 0; k < v.size(); ++k) {
+        if (wide[k] < std::numeric_limits<int>::min() || wide[k] > std::numeric_limits<int>::max())
+            r.fail(t.at, r.var() + ": sparse " + what + " out of range");
+        v[k] = static_cast<int>(wide[k]);
+    }
     return v;
 }
 
-Value read_sparse(MatrixReader& r, bool complex, bool logical, Eigen::Index rows, Eigen::Index cols) {
+// Fills `out` in place: Eigen 3.4's SparseMatrix has no move constructor, so returning
+// one by value through the variant would copy it (several times for a large matrix).
+void read_sparse(MatrixReader& r, bool complex, bool logical, Eigen::Index rows, Eigen::Index cols, Value& out) {
     std::uint64_t ir_at = 0, jc_at = 0;
-    std::vector<std::int64_t> ir = read_index(r, "row indices (ir)", ir_at);
-    std::vector<std::int64_t> jc = read_index(r, "column starts (jc)", jc_at);
+    std::vector<int> ir = read_index(r, "row indices (ir)", ir_at);
+    std::vector<int> jc = read_index(r, "column starts (jc)", jc_at);
     if (jc.size() != static_cast<std::size_t>(cols) + 1)
         r.fail(jc_at, r.var() + ": sparse jc has " + std::to_string(jc.size()) + " entries, expected columns+1 = " +
                           std::to_string(cols + 1));
     if (jc[0] != 0) r.fail(jc_at, r.var() + ": sparse jc does not start at 0");
     for (Eigen::Index j = 0; j < cols; ++j)
         if (jc[j + 1] < jc[j]) r.fail(jc_at, r.var() + ": sparse jc not monotone at column " + std::to_string(j + 1));
-    std::int64_t nnz = jc[cols];
-    if (nnz > static_cast<std::int64_t>(ir.size()))
+    const int nnz = jc[cols];
+    if (static_cast<std::size_t>(nnz) > ir.size())
         r.fail(jc_at, r.var() + ": sparse nnz mismatch: jc says " + std::to_string(nnz) + " nonzeros, ir holds " +
                           std::to_string(ir.size()));
     for (Eigen::Index j = 0; j < cols; ++j)
-        for (std::int64_t k = jc[j]; k < jc[j + 1]; ++k) {
+        for (int k = jc[j]; k < jc[j + 1]; ++k) {
             if (ir[k] < 0 || ir[k] >= rows)
-                r.fail(ir_at, r.var() + ": sparse row index " + std::to_string(ir[k] + 1) + " out of range 1.." +
-                                  std::to_string(rows) + " in column " + std::to_string(j + 1));
+                r.fail(ir_at, r.var() + ": sparse row index " + std::to_string(std::int64_t{ir[k]} + 1) +
+                                  " out of range 1.." + std::to_string(rows) + " in column " + std::to_string(j + 1));
             if (k > jc[j] && ir[k] <= ir[k - 1])
                 r.fail(ir_at, r.var() + ": sparse row indices not increasing in column " + std::to_string(j + 1));
         }
 
-    auto values = [&](const std::string& what) {
-        std::vector<double> v(static_cast<std::size_t>(nnz), 1.0);
-        if (logical && r.left() == 0) return v;  // logical sparse may omit pr: all true
+    // pr or pi: at least nnz values (MATLAB may store up to nzmax), converted into `out`.
+    auto values = [&](const std::string& what, double* out) {
+        if (logical && r.left() == 0) {  // logical sparse may omit pr: all true
+            std::fill(out, out + nnz, 1.0);
+            return;
+        }
         Tag t = r.tag(what);
         unsigned sz = numeric_size(t.type);
         if (sz == 0) r.fail(t.at, r.var() + ": sparse " + what + " has unsupported data type " + type_name(t.type));
         if (t.nbytes % sz || t.nbytes / sz < static_cast<std::uint64_t>(nnz))
             r.fail(t.at, r.var() + ": sparse nnz mismatch: " + what + " holds " + std::to_string(t.nbytes / sz) +
                              " values, jc says " + std::to_string(nnz));
-        std::vector<unsigned char> raw = r.data(t, what);
-        std::vector<double> all(raw.size() / sz);
-        to_double(raw, t.type, all.data());
-        std::copy_n(all.begin(), nnz, v.begin());
-        return v;
-    };
-    auto fill = [&](auto& m, const auto& vals) {
-        m.resize(rows, cols);
-        m.resizeNonZeros(static_cast<Eigen::Index>(nnz));
-        for (Eigen::Index j = 0; j <= cols; ++j) m.outerIndexPtr()[j] = static_cast<int>(jc[j]);
-        for (std::int64_t k = 0; k < nnz; ++k) {
-            m.innerIndexPtr()[k] = static_cast<int>(ir[k]);
-            m.valuePtr()[k] = vals[static_cast<std::size_t>(k)];
+        RawBytes raw = r.data(t, what);
+        if (raw.size() / sz == static_cast<std::size_t>(nnz)) {
+            to_double(raw, t.type, out);
+        } else {
+            std::vector<double> all(raw.size() / sz);
+            to_double(raw, t.type, all.data());
+            std::copy_n(all.begin(), nnz, out);
         }
     };
-    std::vector<double> re = values("real part (pr)");
+    auto structure = [&](auto& m) {
+        m.resize(rows, cols);
+        m.resizeNonZeros(nnz);
+        std::copy(jc.begin(), jc.end(), m.outerIndexPtr());
+        std::copy_n(ir.begin(), nnz, m.innerIndexPtr());
+        ir = {};
+        jc = {};
+    };
     if (!complex) {
-        SparseReal m;
-        fill(m, re);
-        return m;
+        SparseReal& m = out.emplace<SparseReal>();
+        structure(m);
+        values("real part (pr)", m.valuePtr());
+        return;
     }
-    std::vector<double> im = values("imaginary part (pi)");
-    std::vector<cdouble> z(re.size());
-    for (std::size_t k = 0; k < re.size(); ++k) z[k] = cdouble(re[k], im[k]);
-    SparseComplex m;
-    fill(m, z);
-    return m;
+    std::vector<double> re(static_cast<std::size_t>(nnz)), im(static_cast<std::size_t>(nnz));
+    values("real part (pr)", re.data());
+    values("imaginary part (pi)", im.data());
+    SparseComplex& m = out.emplace<SparseComplex>();
+    structure(m);
+    for (int k = 0; k < nnz; ++k) m.valuePtr()[k] = cdouble(re[k], im[k]);
 }
 
-Variable read_matrix(ByteSource& src, std::uint64_t nbytes, std::uint64_t at) {
+// The value slot of a variable just added to `file` (MatFile offers only const access;
+// the object itself is not const, so writing through it is well defined).
+Value& slot_of(MatFile& file, const std::string& name) { return const_cast<Value&>(file.get(name)); }
+
+// Parses one variable and adds it to `file`.
+void read_matrix(ByteSource& src, std::uint64_t nbytes, std::uint64_t at, MatFile& file) {
     MatrixReader r(src, nbytes, at);
     Tag ft = r.tag("array flags");
     if (ft.type != miUINT32 || ft.nbytes != 8)
         r.fail(ft.at, r.var() + ": array flags are " + std::to_string(ft.nbytes) + " bytes of " + type_name(ft.type) +
                           ", expected 8 bytes of miUINT32");
-    std::vector<unsigned char> f = r.data(ft, "array flags");
+    RawBytes f = r.data(ft, "array flags");
     std::uint32_t w0 = load<std::uint32_t>(f.data());
     std::uint32_t cls = w0 & 0xFF, flags = (w0 >> 8) & 0xFF;
     bool complex = flags & kFlagComplex, logical = flags & kFlagLogical;
@@ -475,14 +499,14 @@ Variable read_matrix(ByteSource& src, std::uint64_t nbytes, std::uint64_t at) {
     if (dt.type != miINT32 || dt.nbytes % 4 || dt.nbytes < 8)
         r.fail(dt.at, r.var() + ": dimensions are " + std::to_string(dt.nbytes) + " bytes of " + type_name(dt.type) +
                           ", expected at least 2 miINT32");
-    std::vector<unsigned char> draw = r.data(dt, "dimensions");
+    RawBytes draw = r.data(dt, "dimensions");
     std::vector<std::int64_t> dims(draw.size() / 4);
     for (std::size_t k = 0; k < dims.size(); ++k) dims[k] = load<std::int32_t>(draw.data() + 4 * k);
 
     Tag nt = r.tag("name");
     if (nt.type != miINT8 && nt.type != miUINT8 && nt.type != miUTF8)
         r.fail(nt.at, r.var() + ": name has data type " + type_name(nt.type) + ", expected miINT8");
-    std::vector<unsigned char> nraw = r.data(nt, "name");
+    RawBytes nraw = r.data(nt, "name");
     std::string name(nraw.begin(), nraw.end());
     if (name.empty()) r.fail(nt.at, r.var() + ": variable without a name");
     if (std::any_of(name.begin(), name.end(), [](unsigned char c) { return c < 0x21 || c > 0x7E; }))
@@ -506,13 +530,13 @@ Variable read_matrix(ByteSource& src, std::uint64_t nbytes, std::uint64_t at) {
     }
     auto rows = static_cast<Eigen::Index>(dims[0]), cols = static_cast<Eigen::Index>(dims[1]);
 
-    Variable v;
-    v.name = name;
-    if (cls == mxCHAR) v.value = read_char(r, rows, cols, complex);
-    else if (cls == mxSPARSE) v.value = read_sparse(r, complex, logical, rows, cols);
-    else v.value = read_dense(r, cls, complex, logical, rows, cols);
+    if (file.has(name)) r.fail(at, "duplicate variable '" + name + "'");
+    file.set(name, Value());
+    Value& slot = slot_of(file, name);
+    if (cls == mxCHAR) slot = read_char(r, rows, cols, complex);
+    else if (cls == mxSPARSE) read_sparse(r, complex, logical, rows, cols, slot);
+    else slot = read_dense(r, cls, complex, logical, rows, cols);
     r.end();
-    return v;
 }
 
 std::string describe_start(const unsigned char* h, std::size_t n) {
@@ -579,14 +603,12 @@ bool read_element(ByteSource& src, MatFile& file, bool inside_compressed) {
         src.fail(at, "data element of " + type_name(type) + " at top level; expected a variable (miMATRIX" +
                          std::string(inside_compressed ? ")" : " or miCOMPRESSED)"));
     if (nbytes == 0) src.fail(at, "empty variable element (no flags, dimensions or name)");
-    Variable v = read_matrix(src, nbytes, at);
+    read_matrix(src, nbytes, at, file);
     if (!inside_compressed && nbytes % 8) {
         // Padding to 8; tolerate a file that ends without it.
         unsigned char pad[8];
         src.read(pad, pad8(nbytes) - nbytes);
     }
-    if (file.has(v.name)) src.fail(at, "duplicate variable '" + v.name + "'");
-    file.set(v.name, std::move(v.value));
     return true;
 }
 
@@ -799,13 +821,24 @@ const T& typed(const MatFile& f, const std::string& name, const std::string& exp
 
 }  // namespace
 
+namespace {
+// Moves `src` into `dst`; sparse matrices by swap since Eigen 3.4's SparseMatrix has no
+// move constructor (a plain "move" would copy it).
+void move_into(Value& dst, Value& src) {
+    if (auto* s = std::get_if<SparseReal>(&src)) dst.emplace<SparseReal>().swap(*s);
+    else if (auto* z = std::get_if<SparseComplex>(&src)) dst.emplace<SparseComplex>().swap(*z);
+    else dst = std::move(src);
+}
+}  // namespace
+
 void MatFile::set(const std::string& name, Value v) {
     for (auto& var : vars_)
         if (var.name == name) {
-            var.value = std::move(v);
+            move_into(var.value, v);
             return;
         }
-    vars_.push_back({name, std::move(v)});
+    vars_.push_back({name, Value()});
+    move_into(vars_.back().value, v);
 }
 
 bool MatFile::has(const std::string& name) const {

@@ -66,11 +66,10 @@ double error_estimate(const GyroMatrices& m, double Omega, std::complex<double> 
 }
 
 int sturm_count(const QuadraticPencil& P, double Omega, const GyroOptions& opt, GyroWorkspace& ws) {
-    P.fill(Omega, opt.omega_max, ws.P);
-    int pos = ws.factor.negatives(ws.P);
-    P.fill(Omega, -opt.omega_max, ws.P);
-    int neg = ws.factor.negatives(ws.P);
-    return pos + neg;
+    ws.factor.factorize(P, Omega, opt.omega_max);
+    int pos = ws.factor.negatives();
+    ws.factor.factorize(P, Omega, -opt.omega_max);
+    return pos + ws.factor.negatives();
 }
 
 int found_count(const std::vector<GyroRoot>& roots, const GyroOptions& opt) {
@@ -78,6 +77,19 @@ int found_count(const std::vector<GyroRoot>& roots, const GyroOptions& opt) {
     for (const auto& r : roots)
         if (std::abs(r.omega.real()) < opt.omega_max) ++n;
     return n;
+}
+
+bool has_duplicates(const std::vector<GyroRoot>& roots, const io::SparseReal& M) {
+    for (size_t i = 1; i < roots.size(); ++i) {
+        const GyroRoot& a = roots[i - 1];
+        const GyroRoot& b = roots[i];
+        if (a.omega == 0.0 || b.omega == 0.0) continue;
+        if (std::abs(a.omega - b.omega) > 1e-8 * std::abs(a.omega)) continue;
+        Eigen::VectorXd Mb = M * b.x;
+        double ab = a.x.dot(Mb), aa = a.x.dot(M * a.x), bb = b.x.dot(Mb);
+        if (ab * ab > 0.5 * aa * bb) return true;
+    }
+    return false;
 }
 
 void sort_roots(std::vector<GyroRoot>& roots) {

@@ -35,4 +35,9 @@ int found_count(const std::vector<GyroRoot>& roots, const GyroOptions& opt);
 
 void sort_roots(std::vector<GyroRoot>& roots);
 
+// True if two non-zero roots (sorted) are the same root found twice: equal to 1e-8 and
+// with the same mode (mass-weighted MAC > 0.5). A count that matches only thanks to a
+// duplicate proves nothing. Zero roots may legitimately repeat (Jordan blocks).
+bool has_duplicates(const std::vector<GyroRoot>& roots, const io::SparseReal& M);
+
 }  // namespace ew::solve::detail

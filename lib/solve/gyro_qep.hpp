@@ -17,7 +17,7 @@
 //  * solve_full: shift-invert Arnoldi on the unreduced linearisation (reference; slow).
 #pragma once
 #include "io/matfile.hpp"
-#include "solve/sturm.hpp"
+#include "solve/pencil.hpp"
 
 #include <complex>
 #include <memory>
@@ -52,15 +52,14 @@ struct GyroSolution {
 
 struct GyroOptions {
     double omega_max = 0;        // band of interest [rad/s]
-    double basis_factor = 2.0;   // non-rotating modes up to basis_factor * omega_max
+    double basis_factor = 3.0;   // non-rotating modes up to basis_factor * omega_max
     double rel_tol = 1e-7;       // wanted relative accuracy of each root (error estimate)
     double zero_band = 6.283185307179586;  // 1 Hz: accuracy scale of zero (rigid) roots
 };
 
 // Per-thread scratch (symbolic factorisations); one per worker.
 struct GyroWorkspace {
-    SymmetricFactorization factor;
-    io::SparseReal P;  // storage for P(omega), reused
+    PencilFactorization factor;
 };
 
 class GyroscopicSolver {

@@ -17,12 +17,15 @@ struct GyroscopicSolver::Impl {
     bool symmetric = false;
     Eigen::MatrixXd V;           // M-orthonormal basis
     Eigen::MatrixXd k, ks, gs;   // projections
+    Eigen::MatrixXd KV, KsV, GsV, MV;  // full-model products with the basis (residuals)
     LLT Mllt;
     std::unique_ptr<QuadraticPencil> pencil;
 
     void build_basis();
     std::vector<GyroRoot> reduced_roots(double Omega) const;
-    void refine(GyroRoot& r, double Omega, SymmetricFactorization& f) const;
+    double real_root_in_full_model(const Eigen::VectorXcd& z, double Omega, double w, GyroRoot& r) const;
+    bool is_zero_root(const Eigen::VectorXcd& z, double Omega, GyroRoot& r) const;
+    void refine(GyroRoot& r, double Omega, PencilFactorization& f) const;
 };
 
 namespace {
@@ -71,12 +74,64 @@ void GyroscopicSolver::Impl::build_basis() {
     A.leftCols(modes.X.cols()) = modes.X;
     for (size_t j = 0; j < aug.size(); ++j) A.col(modes.X.cols() + static_cast<Eigen::Index>(j)) = aug[j];
     V = m_orthonormalise(A, M);
-    k = V.transpose() * (K * V);
-    ks = V.transpose() * (*m.Ks * V);
-    gs = V.transpose() * (*m.Gs * V);
+    KV = K * V;
+    KsV = *m.Ks * V;
+    GsV = *m.Gs * V;
+    MV = M * V;
+    k = V.transpose() * KV;
+    ks = V.transpose() * KsV;
+    gs = V.transpose() * GsV;
     k = 0.5 * (k + k.transpose()).eval();
     gs = 0.5 * (gs + gs.transpose()).eval();
     if (symmetric) ks = 0.5 * (ks + ks.transpose()).eval();
+}
+
+// Rigid-body roots are exactly zero, but often multiple (translations: a Jordan block),
+// so the reduced solver returns them as +-sqrt(rounding), possibly as a tiny complex
+// pair. A root near zero whose mode the stiffness annihilates to rounding,
+// ||K0 x||_{M^-1} <= 1e-8 omega_max^2, is reported as the zero root it is, with the
+// distance it was moved as its error estimate. (A genuine low root, e.g. a backward wave
+// near a critical speed, has ||K0 x|| = |omega| ||(G - omega M) x||, far above that.)
+bool GyroscopicSolver::Impl::is_zero_root(const Eigen::VectorXcd& z, double Omega, GyroRoot& r) const {
+    Eigen::Index imax = 0;
+    z.cwiseAbs().maxCoeff(&imax);
+    Eigen::VectorXd y = (z * (std::conj(z[imax]) / std::abs(z[imax]))).real();
+    y.normalize();
+    Eigen::VectorXd res = KV * y + (Omega * Omega) * (KsV * y);
+    double rn = std::sqrt(std::max(0.0, res.dot(Mllt.solve(res))));
+    if (rn > 1e-8 * opt.omega_max * opt.omega_max) return false;
+    r.error_estimate = std::abs(r.omega);
+    r.omega = 0.0;
+    r.x = V * y;
+    solve::normalise_sign(r.x);
+    return true;
+}
+
+// A real root of the reduced model, taken to the full model: the mode x = V y (real,
+// M-normalised, sign-normalised), the root of its Rayleigh functional a + b w - w^2 = 0
+// nearest the reduced value (stationary, so second order in the error of x, where the
+// dense value would carry the rounding of the reduced solve), and the first-order error
+// estimate ||P x||_{M^-1} / |x^T P' x| from the full-model residual (returned in r).
+double GyroscopicSolver::Impl::real_root_in_full_model(const Eigen::VectorXcd& z, double Omega, double w,
+                                                       GyroRoot& r) const {
+    Eigen::Index imax = 0;
+    z.cwiseAbs().maxCoeff(&imax);
+    Eigen::VectorXd y = (z * (std::conj(z[imax]) / std::abs(z[imax]))).real();
+    y.normalize();  // V is M-orthonormal: ||x||_M = ||y||
+    Eigen::VectorXd ky = (k + Omega * Omega * ks) * y, gy = gs * y;
+    double a = y.dot(ky), b = 2.0 * Omega * y.dot(gy);
+    double disc = b * b + 4 * a;
+    if (disc >= 0) {
+        double w1 = 0.5 * (b + std::sqrt(disc)), w2 = 0.5 * (b - std::sqrt(disc));
+        w = std::abs(w1 - w) < std::abs(w2 - w) ? w1 : w2;
+    }
+    Eigen::VectorXd res = KV * y + (Omega * Omega) * (KsV * y) + (2.0 * Omega * w) * (GsV * y) - (w * w) * (MV * y);
+    double slope = std::abs(b - 2.0 * w);
+    double rn = std::sqrt(std::max(0.0, res.dot(Mllt.solve(res))));
+    r.error_estimate = slope > 0 ? rn / slope : std::numeric_limits<double>::infinity();
+    r.x = V * y;
+    solve::normalise_sign(r.x);
+    return w;
 }
 
 std::vector<GyroRoot> GyroscopicSolver::Impl::reduced_roots(double Omega) const {
@@ -96,51 +151,41 @@ std::vector<GyroRoot> GyroscopicSolver::Impl::reduced_roots(double Omega) const 
     std::vector<GyroRoot> roots;
     for (Eigen::Index i = 0; i < ev.size(); ++i) {
         if (std::abs(ev[i].real()) > opt.omega_max * (1 + 1e-6)) continue;
-        Eigen::VectorXcd xr = Z.col(i).head(q);
-        Eigen::VectorXcd x = V.cast<std::complex<double>>() * xr;
-        detail::normalise_mode(x, *m.M);
         GyroRoot r;
         r.omega = ev[i];
-        bool real_root = std::abs(ev[i].imag()) <= 1e-9 * std::max(std::abs(ev[i].real()), opt.zero_band);
-        if (real_root) {
-            x.imag().setZero();  // a real root has a real mode; drop the rounding
-            // The root of the Rayleigh functional of x in the full model, a + b w - w^2 = 0:
-            // stationary, so its error is second order in the error of x (the dense value
-            // carries the rounding of the reduced solve instead).
-            Eigen::VectorXd xv = x.real();
-            double a = xv.dot(*m.K * xv) + Omega * Omega * xv.dot(*m.Ks * xv);
-            double b = 2.0 * Omega * xv.dot(*m.Gs * xv);
-            double disc = b * b + 4 * a;
-            double w = ev[i].real();
-            if (disc >= 0) {
-                double w1 = 0.5 * (b + std::sqrt(disc)), w2 = 0.5 * (b - std::sqrt(disc));
-                w = std::abs(w1 - w) < std::abs(w2 - w) ? w1 : w2;
-            }
-            r.omega = w;
-        }
         // Every reduced root, in band or not, bounds the gap of the Ritz estimate.
         double gap = std::numeric_limits<double>::infinity();
         for (Eigen::Index j = 0; j < ev.size(); ++j)
             if (j != i) gap = std::min(gap, std::abs(ev[j] - ev[i]));
-        double e1 = detail::error_estimate(m, Omega, r.omega, x, Mllt);
-        // Floor: the Rayleigh functional itself is evaluated in floating point.
-        const double floor = 1e-13 * std::max(std::abs(r.omega), opt.zero_band);
-        r.error_estimate = std::max(floor, real_root ? std::min(e1, e1 * e1 / gap) : e1);
         r.gap = gap;
-        r.x = x.real();
+        const double floor = 1e-13 * std::max(std::abs(ev[i]), opt.zero_band);
+        if (std::abs(ev[i]) < opt.zero_band && is_zero_root(Z.col(i).head(q), Omega, r)) {
+            roots.push_back(std::move(r));
+            continue;
+        }
+        bool real_root = std::abs(ev[i].imag()) <= 1e-9 * std::max(std::abs(ev[i].real()), opt.zero_band);
+        if (real_root) {
+            r.omega = real_root_in_full_model(Z.col(i).head(q), Omega, ev[i].real(), r);
+            r.error_estimate = std::max(floor, std::min(r.error_estimate, r.error_estimate * r.error_estimate / gap));
+        } else {
+            Eigen::VectorXcd x = V.cast<std::complex<double>>() * Eigen::VectorXcd(Z.col(i).head(q));
+            detail::normalise_mode(x, *m.M);
+            r.error_estimate = std::max(floor, detail::error_estimate(m, Omega, r.omega, x, Mllt));
+            r.x = x.real();
+        }
         roots.push_back(std::move(r));
     }
     return roots;
 }
 
 // Rayleigh-quotient (Newton) iteration on the full P(omega) for a real root.
-void GyroscopicSolver::Impl::refine(GyroRoot& r, double Omega, SymmetricFactorization& f) const {
+void GyroscopicSolver::Impl::refine(GyroRoot& r, double Omega, PencilFactorization& f) const {
     double w = r.omega.real();
     Eigen::VectorXd x = r.x;
     const double g = 2.0 * Omega;
     for (int it = 0; it < 6; ++it) {
         try {
-            f.factorize(pencil->at(Omega, w));
+            f.factorize(*pencil, Omega, w);
         } catch (const NumericalError&) {
             break;  // w is an eigenvalue to working precision
         }
@@ -191,7 +236,9 @@ GyroSolution GyroscopicSolver::solve(double Omega, GyroWorkspace& ws) const {
     GyroSolution sol;
     sol.roots = I.reduced_roots(Omega);
     for (auto& r : sol.roots) {
-        bool real_root = r.omega.imag() == 0.0;
+        // Zero roots (rigid modes) are exact; Newton iteration from a singular P(0) would
+        // wander off to another root.
+        bool real_root = r.omega.imag() == 0.0 && r.omega.real() != 0.0;
         double tol = I.opt.rel_tol * std::max(std::abs(r.omega.real()), I.opt.zero_band);
         if (real_root && I.symmetric && r.error_estimate > tol) I.refine(r, Omega, ws.factor);
     }
@@ -199,7 +246,7 @@ GyroSolution GyroscopicSolver::solve(double Omega, GyroWorkspace& ws) const {
     if (!I.symmetric) return sol;  // no inertia theorem for a non-symmetric stiffening
     const int want = detail::sturm_count(*I.pencil, Omega, I.opt, ws);
     sol.sturm_count = want;
-    if (detail::found_count(sol.roots, I.opt) == want) {
+    if (detail::found_count(sol.roots, I.opt) == want && !detail::has_duplicates(sol.roots, *I.m.M)) {
         sol.certified = true;
         return sol;
     }

@@ -23,7 +23,7 @@ int main(int argc, char** argv) {
         "  to override). A wave exp(i(h theta - omega t)) travelling with the rotation is 'forward', against\n"
         "  it 'backward', h = 0 is 'standing'. Each point is solved by Rayleigh-Ritz on non-rotating modes up\n"
         "  to --basis-factor x fmax plus augmentation vectors, then verified in the full model: every root's\n"
-        "  residual gives error_hz (refined by Newton iteration if above 1e-9 relative) and a Sturm count of\n"
+        "  residual gives error_hz (refined by Newton iteration if above 1e-7 relative) and a Sturm count of\n"
         "  P(+-omega_max) proves no root was missed (otherwise the unreduced Arnoldi solver takes over).\n"
         "  --frame rotating gives the frequencies seen on the wheel (Lagrangian model, same matrices).\n"
         "  --table prints the layout of the paper's Table 1 at the single speed given with --speed.";
@@ -35,7 +35,7 @@ int main(int argc, char** argv) {
         {"frame", 0, "fixed|rotating", "frame of the frequencies", "fixed"},
         {"tsv", 0, "", "print the table of roots instead of the container", ""},
         {"table", 0, "", "print the paper's Table 1 layout at --speed V", ""},
-        {"basis-factor", 0, "X", "reduced basis: modes up to X * fmax", "2"},
+        {"basis-factor", 0, "X", "reduced basis: modes up to X * fmax", "3"},
         {"full", 0, "", "unreduced Arnoldi at every point (reference; slow)", ""},
         {"no-vectors", 0, "", "leave the mode shapes out of the container", ""},
     };
