@@ -19,6 +19,7 @@ find_package(CGAL REQUIRED)
 find_package(ZLIB REQUIRED)
 find_package(Threads REQUIRED)
 find_package(GTest REQUIRED)
+find_package(assimp REQUIRED)
 find_path(SPECTRA_INCLUDE_DIR Spectra/GenEigsSolver.h REQUIRED)
 
 include(GNUInstallDirs)
@@ -29,6 +30,12 @@ file(GLOB_RECURSE EW_LIB_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/lib/*.cpp
 add_library(eulerwheel STATIC ${EW_LIB_SOURCES})
 target_include_directories(eulerwheel PUBLIC ${CMAKE_SOURCE_DIR}/lib ${SPECTRA_INCLUDE_DIR})
 target_link_libraries(eulerwheel PUBLIC Eigen3::Eigen CGAL::CGAL ZLIB::ZLIB Threads::Threads)
+target_link_libraries(eulerwheel PRIVATE assimp::assimp)
+# CHOLMOD (SuiteSparse) for the sparse Cholesky factorisations of the 3-D model.
+find_library(CHOLMOD_LIBRARY cholmod REQUIRED)
+find_path(CHOLMOD_INCLUDE_DIR cholmod.h PATH_SUFFIXES suitesparse REQUIRED)
+target_include_directories(eulerwheel PUBLIC ${CHOLMOD_INCLUDE_DIR})
+target_link_libraries(eulerwheel PUBLIC ${CHOLMOD_LIBRARY})
 target_compile_options(eulerwheel PRIVATE -Wall -Wextra)
 target_compile_definitions(eulerwheel PRIVATE
   EW_SOURCE_SHARE_DIR="${CMAKE_SOURCE_DIR}/share/eulerwheel"

@@ -1,0 +1,176 @@
+#include "io/export_surface.hpp"
+
+#include "core/errors.hpp"
+
+#include <algorithm>
+#include <array>
+#include <assimp/Exporter.hpp>
+#include <assimp/scene.h>
+#include <cctype>
+#include <memory>
+#include <stdexcept>
+
+namespace ew::io {
+namespace {
+
+// Faces of the VTK/Abaqus hexahedron, corners counter-clockwise seen from outside.
+constexpr int kFaces[6][4] = {{0, 3, 2, 1}, {4, 5, 6, 7}, {0, 1, 5, 4}, {1, 2, 6, 5}, {2, 3, 7, 6}, {3, 0, 4, 7}};
+
+// H20 edge node between corners a and b.
+int edge_node(int a, int b) {
+    static constexpr int kEdges[12][3] = {{0, 1, 8},   {1, 2, 9},   {2, 3, 10},  {3, 0, 11},  {4, 5, 12},  {5, 6, 13},
+                                          {6, 7, 14},  {7, 4, 15},  {0, 4, 16},  {1, 5, 17},  {2, 6, 18},  {3, 7, 19}};
+    for (const auto& e : kEdges)
+        if ((e[0] == a && e[1] == b) || (e[0] == b && e[1] == a)) return e[2];
+    throw std::logic_error("not a hexahedron edge");
+}
+
+struct FaceRef {
+    std::array<int, 4> key;  // sorted corner nodes
+    int element, face;
+    bool operator<(const FaceRef& o) const {
+        return key != o.key ? key < o.key : (element != o.element ? element < o.element : face < o.face);
+    }
+};
+
+std::string lower_extension(const std::string& path) {
+    const auto slash = path.find_last_of('/');
+    const auto dot = path.find_last_of('.');
+    if (dot == std::string::npos || (slash != std::string::npos && dot < slash)) return "";
+    std::string e = path.substr(dot);
+    for (auto& c : e) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+    return e;
+}
+
+const char* assimp_format(const std::string& ext) {
+    if (ext == ".stl") return "stlb";
+    if (ext == ".ply") return "plyb";
+    if (ext == ".obj") return "objnomtl";
+    if (ext == ".gltf") return "gltf2";
+    if (ext == ".glb") return "glb2";
+    return nullptr;
+}
+
+std::unique_ptr<aiScene> make_scene(const mesh::SolidMesh& m, const SurfaceTriangles& s) {
+    auto scene = std::make_unique<aiScene>();  // owns (and deletes) everything below
+    scene->mRootNode = new aiNode("wheel");
+    scene->mRootNode->mMeshes = new unsigned[1]{0};
+    scene->mRootNode->mNumMeshes = 1;
+    scene->mMaterials = new aiMaterial*[1]{new aiMaterial()};
+    scene->mNumMaterials = 1;
+    auto* mesh = new aiMesh();
+    scene->mMeshes = new aiMesh*[1]{mesh};
+    scene->mNumMeshes = 1;
+    mesh->mName = aiString("wheel_surface");
+    mesh->mMaterialIndex = 0;
+    mesh->mPrimitiveTypes = aiPrimitiveType_TRIANGLE;
+    mesh->mNumVertices = static_cast<unsigned>(s.nodes.size());
+    mesh->mVertices = new aiVector3D[s.nodes.size()];
+    for (size_t v = 0; v < s.nodes.size(); ++v) {
+        const auto p = m.nodes.row(s.nodes[v]);
+        mesh->mVertices[v] = aiVector3D(static_cast<ai_real>(p(0)), static_cast<ai_real>(p(1)), static_cast<ai_real>(p(2)));
+    }
+    const auto nf = static_cast<unsigned>(s.triangles.rows());
+    mesh->mNumFaces = nf;
+    mesh->mFaces = new aiFace[nf];
+    for (unsigned f = 0; f < nf; ++f) {
+        mesh->mFaces[f].mNumIndices = 3;
+        mesh->mFaces[f].mIndices = new unsigned[3];
+        for (int c = 0; c < 3; ++c) mesh->mFaces[f].mIndices[c] = static_cast<unsigned>(s.triangles(f, c));
+    }
+    return scene;
+}
+
+}  // namespace
+
+SurfaceTriangles boundary_triangles(const mesh::SolidMesh& m) {
+    const int ne = m.num_elements();
+    std::vector<FaceRef> faces;
+    faces.reserve(static_cast<size_t>(ne) * 6);
+    for (int e = 0; e < ne; ++e)
+        for (int f = 0; f < 6; ++f) {
+            FaceRef r{{}, e, f};
+            for (int c = 0; c < 4; ++c) r.key[c] = m.elements(e, kFaces[f][c]);
+            std::sort(r.key.begin(), r.key.end());
+            faces.push_back(r);
+        }
+    std::sort(faces.begin(), faces.end());
+
+    // Boundary faces in (element, face) order, as local node lists.
+    std::vector<std::pair<int, int>> boundary;
+    for (size_t i = 0; i < faces.size();) {
+        size_t j = i + 1;
+        while (j < faces.size() && faces[j].key == faces[i].key) ++j;
+        if (j - i == 1) boundary.emplace_back(faces[i].element, faces[i].face);
+        i = j;
+    }
+    std::sort(boundary.begin(), boundary.end());
+
+    const bool quadratic = m.type == mesh::SolidType::H20;
+    std::vector<std::array<int, 3>> tri;  // solid node numbers
+    tri.reserve(boundary.size() * (quadratic ? 6 : 2));
+    for (auto [e, f] : boundary) {
+        int c[4];
+        for (int k = 0; k < 4; ++k) c[k] = m.elements(e, kFaces[f][k]);
+        if (!quadratic) {
+            tri.push_back({c[0], c[1], c[2]});
+            tri.push_back({c[0], c[2], c[3]});
+        } else {
+            int mid[4];  // mid[k] between corners k and k+1
+            for (int k = 0; k < 4; ++k) mid[k] = m.elements(e, edge_node(kFaces[f][k], kFaces[f][(k + 1) % 4]));
+            tri.push_back({c[0], mid[0], mid[3]});
+            tri.push_back({mid[0], c[1], mid[1]});
+            tri.push_back({mid[1], c[2], mid[2]});
+            tri.push_back({mid[2], c[3], mid[3]});
+            tri.push_back({mid[0], mid[1], mid[2]});
+            tri.push_back({mid[0], mid[2], mid[3]});
+        }
+    }
+
+    SurfaceTriangles s;
+    std::vector<int> vertex_of(static_cast<size_t>(m.num_nodes()), -1);
+    for (const auto& t : tri)
+        for (int v : t) vertex_of[static_cast<size_t>(v)] = 0;
+    for (int i = 0; i < m.num_nodes(); ++i)
+        if (vertex_of[static_cast<size_t>(i)] == 0) {
+            vertex_of[static_cast<size_t>(i)] = static_cast<int>(s.nodes.size());
+            s.nodes.push_back(i);
+        }
+    s.triangles.resize(static_cast<Eigen::Index>(tri.size()), 3);
+    for (size_t t = 0; t < tri.size(); ++t)
+        for (int c = 0; c < 3; ++c) s.triangles(static_cast<Eigen::Index>(t), c) = vertex_of[static_cast<size_t>(tri[t][c])];
+    return s;
+}
+
+const std::vector<std::string>& surface_extensions() {
+    static const std::vector<std::string> e = {".stl", ".ply", ".obj", ".gltf", ".glb"};
+    return e;
+}
+
+std::vector<std::pair<std::string, std::string>> surface_files(const std::string& path, const mesh::SolidMesh& m) {
+    const std::string ext = lower_extension(path);
+    const char* format = assimp_format(ext);
+    if (!format) throw UsageError("surface export " + path + ": unknown extension '" + ext + "'");
+    const SurfaceTriangles s = boundary_triangles(m);
+    const auto scene = make_scene(m, s);
+
+    // The base name (without directory and extension) names the companion files: a .gltf
+    // refers to its buffer as "<base>.bin".
+    const auto slash = path.find_last_of('/');
+    const std::string dir = slash == std::string::npos ? "" : path.substr(0, slash + 1);
+    const std::string base = path.substr(dir.size(), path.size() - dir.size() - ext.size());
+    Assimp::ExportProperties props;
+    props.SetPropertyString(AI_CONFIG_EXPORT_BLOB_NAME, base);
+    Assimp::Exporter exporter;
+    const aiExportDataBlob* blob = exporter.ExportToBlob(scene.get(), format, 0u, &props);
+    if (!blob) throw std::runtime_error("assimp could not export " + path + ": " + exporter.GetErrorString());
+    std::vector<std::pair<std::string, std::string>> files;
+    for (const aiExportDataBlob* b = blob; b; b = b->next) {
+        std::string bytes(static_cast<const char*>(b->data), b->size);
+        if (b == blob) files.emplace_back(path, std::move(bytes));
+        else files.emplace_back(dir + b->name.C_Str(), std::move(bytes));
+    }
+    return files;
+}
+
+}  // namespace ew::io

@@ -1,0 +1,32 @@
+// The boundary surface of a solid mesh as triangles, exported through assimp as STL
+// (binary), PLY (binary), OBJ (no material file), glTF 2 (.gltf with its .bin buffer) or
+// GLB: for viewers, CAD and 3-D printing, not for analysis (single-precision coordinates).
+//
+// Boundary faces are the element faces used by one element only, oriented outwards.
+// H8: each quadrilateral face -> 2 triangles; H20: each 8-node face -> 6 triangles
+// through its edge nodes (so the curved faces are followed).
+#pragma once
+#include "mesh/solid_mesh.hpp"
+
+#include <Eigen/Dense>
+#include <string>
+#include <utility>
+#include <vector>
+
+namespace ew::io {
+
+struct SurfaceTriangles {
+    std::vector<int> nodes;                                   // the solid's node of each vertex, increasing
+    Eigen::Matrix<int, Eigen::Dynamic, 3, Eigen::RowMajor> triangles;  // vertex indices, outward (counter-clockwise)
+};
+SurfaceTriangles boundary_triangles(const mesh::SolidMesh& mesh);
+
+// Extensions handled here (lower case, with the dot).
+const std::vector<std::string>& surface_extensions();
+
+// The file(s) of the surface export to `path`, as (path, bytes): the main file first, then
+// any companion (the .bin of a .gltf, next to it). UsageError for an extension not in
+// surface_extensions(); std::runtime_error if assimp fails.
+std::vector<std::pair<std::string, std::string>> surface_files(const std::string& path, const mesh::SolidMesh& mesh);
+
+}  // namespace ew::io

@@ -1,0 +1,23 @@
+// Number formatting shared by the text mesh exports: shortest round-trip decimal
+// (std::to_chars), independent of the locale, so that exports are byte-reproducible and
+// read back to the same doubles.
+#pragma once
+#include <charconv>
+#include <cstdint>
+#include <string>
+
+namespace ew::io::text {
+
+inline void append_real(std::string& out, double v) {
+    char b[32];
+    auto r = std::to_chars(b, b + sizeof b, v);
+    out.append(b, r.ptr);
+}
+
+inline void append_int(std::string& out, std::int64_t v) {
+    char b[24];
+    auto r = std::to_chars(b, b + sizeof b, v);
+    out.append(b, r.ptr);
+}
+
+}  // namespace ew::io::text

@@ -1,0 +1,115 @@
+#include "io/export_vtu.hpp"
+
+#include "cli/atomic_file.hpp"
+#include "core/errors.hpp"
+#include "io/export_text.hpp"
+
+#include <cctype>
+#include <ostream>
+#include <stdexcept>
+
+namespace ew::io {
+namespace {
+
+void check_field(const PointField& f, int n) {
+    if (f.name.empty()) throw UsageError("VTU point field with an empty name");
+    for (char c : f.name)
+        if (!(std::isalnum(static_cast<unsigned char>(c)) || c == '_' || c == '-' || c == '.' || c == ' '))
+            throw UsageError("VTU point field name '" + f.name + "': only letters, digits, '_', '-', '.', ' '");
+    if (f.values.rows() != n || f.values.cols() < 1)
+        throw UsageError("VTU point field " + f.name + ": " + std::to_string(f.values.rows()) + "x" +
+                         std::to_string(f.values.cols()) + " values for " + std::to_string(n) + " nodes");
+    if (!f.values.allFinite()) throw DataError("VTU point field " + f.name + " has a non-finite value");
+}
+
+void mask_array(std::string& out, const char* name, const std::vector<int>& set, int n) {
+    std::string mask(static_cast<size_t>(n), '0');
+    for (int i : set) mask[static_cast<size_t>(i)] = '1';
+    out += "        <DataArray type=\"UInt8\" Name=\"";
+    out += name;
+    out += "\" format=\"ascii\">\n";
+    for (int i = 0; i < n; ++i) {
+        out += mask[static_cast<size_t>(i)];
+        out += (i % 40 == 39 || i == n - 1) ? '\n' : ' ';
+    }
+    out += "        </DataArray>\n";
+}
+
+}  // namespace
+
+std::string vtu_text(const mesh::SolidMesh& m, const std::vector<PointField>& fields) {
+    const int n = m.num_nodes(), ne = m.num_elements(), npe = mesh::nodes_per_element(m.type);
+    for (const auto& f : fields) check_field(f, n);
+    std::string o;
+    o.reserve(static_cast<size_t>(n) * 80 + static_cast<size_t>(ne) * npe * 7 + 4096);
+    o += "<?xml version=\"1.0\"?>\n";
+    o += "<VTKFile type=\"UnstructuredGrid\" version=\"1.0\" byte_order=\"LittleEndian\" header_type=\"UInt64\">\n";
+    o += "  <UnstructuredGrid>\n";
+    o += "    <Piece NumberOfPoints=\"" + std::to_string(n) + "\" NumberOfCells=\"" + std::to_string(ne) + "\">\n";
+    o += "      <PointData>\n";
+    mask_array(o, "tread_nodes", m.tread_nodes, n);
+    mask_array(o, "flange_back_nodes", m.flange_back_nodes, n);
+    mask_array(o, "contact_nodes", m.contact_nodes, n);
+    o += "        <DataArray type=\"Float64\" Name=\"node_theta\" format=\"ascii\">\n";
+    for (int i = 0; i < n; ++i) {
+        text::append_real(o, m.node_theta[static_cast<size_t>(i)]);
+        o += '\n';
+    }
+    o += "        </DataArray>\n";
+    for (const auto& f : fields) {
+        o += "        <DataArray type=\"Float64\" Name=\"" + f.name + "\" NumberOfComponents=\"" +
+             std::to_string(f.values.cols()) + "\" format=\"ascii\">\n";
+        for (int i = 0; i < n; ++i) {
+            for (Eigen::Index c = 0; c < f.values.cols(); ++c) {
+                if (c) o += ' ';
+                text::append_real(o, f.values(i, c));
+            }
+            o += '\n';
+        }
+        o += "        </DataArray>\n";
+    }
+    o += "      </PointData>\n";
+    o += "      <Points>\n        <DataArray type=\"Float64\" NumberOfComponents=\"3\" format=\"ascii\">\n";
+    for (int i = 0; i < n; ++i) {
+        for (int c = 0; c < 3; ++c) {
+            if (c) o += ' ';
+            text::append_real(o, m.nodes(i, c));
+        }
+        o += '\n';
+    }
+    o += "        </DataArray>\n      </Points>\n";
+    o += "      <Cells>\n        <DataArray type=\"Int64\" Name=\"connectivity\" format=\"ascii\">\n";
+    for (int e = 0; e < ne; ++e) {
+        for (int a = 0; a < npe; ++a) {
+            if (a) o += ' ';
+            text::append_int(o, m.elements(e, a));
+        }
+        o += '\n';
+    }
+    o += "        </DataArray>\n        <DataArray type=\"Int64\" Name=\"offsets\" format=\"ascii\">\n";
+    for (int e = 0; e < ne; ++e) {
+        text::append_int(o, static_cast<std::int64_t>(e + 1) * npe);
+        o += (e % 10 == 9 || e == ne - 1) ? '\n' : ' ';
+    }
+    // 12 = VTK_HEXAHEDRON, 25 = VTK_QUADRATIC_HEXAHEDRON.
+    const char* type = m.type == mesh::SolidType::H8 ? "12" : "25";
+    o += "        </DataArray>\n        <DataArray type=\"UInt8\" Name=\"types\" format=\"ascii\">\n";
+    for (int e = 0; e < ne; ++e) {
+        o += type;
+        o += (e % 20 == 19 || e == ne - 1) ? '\n' : ' ';
+    }
+    o += "        </DataArray>\n      </Cells>\n    </Piece>\n  </UnstructuredGrid>\n</VTKFile>\n";
+    return o;
+}
+
+void write_vtu(std::ostream& out, const mesh::SolidMesh& m, const std::vector<PointField>& fields) {
+    const std::string t = vtu_text(m, fields);
+    out.write(t.data(), static_cast<std::streamsize>(t.size()));
+    if (!out) throw std::runtime_error("cannot write the VTU stream");
+}
+
+void write_vtu(const std::string& path, const mesh::SolidMesh& m, const std::vector<PointField>& fields) {
+    cli::write_file_atomically(path, vtu_text(m, fields));
+}
+
+}  // namespace ew::io

@@ -1,0 +1,61 @@
+#include "io/mesh_export.hpp"
+
+#include "cli/atomic_file.hpp"
+#include "core/errors.hpp"
+#include "io/export_gmsh.hpp"
+#include "io/export_inp.hpp"
+#include "io/export_surface.hpp"
+#include "io/export_vtu.hpp"
+
+#include <algorithm>
+#include <cctype>
+#include <set>
+
+namespace ew::io {
+namespace {
+
+std::string lower_extension(const std::string& path) {
+    const auto slash = path.find_last_of('/');
+    const auto dot = path.find_last_of('.');
+    if (dot == std::string::npos || (slash != std::string::npos && dot < slash)) return "";
+    std::string e = path.substr(dot);
+    for (auto& c : e) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+    return e;
+}
+
+}  // namespace
+
+const std::vector<std::string>& mesh_export_extensions() {
+    static const std::vector<std::string> all = [] {
+        std::vector<std::string> e = {".vtu", ".msh", ".inp"};
+        for (const auto& s : surface_extensions()) e.push_back(s);
+        return e;
+    }();
+    return all;
+}
+
+std::vector<std::pair<std::string, std::string>> mesh_export_files(const std::string& path, const mesh::SolidMesh& m) {
+    const std::string ext = lower_extension(path);
+    if (ext == ".vtu") return {{path, vtu_text(m)}};
+    if (ext == ".msh") return {{path, gmsh_text(m)}};
+    if (ext == ".inp") return {{path, inp_text(m)}};
+    const auto& s = surface_extensions();
+    if (std::find(s.begin(), s.end(), ext) != s.end()) return surface_files(path, m);
+    std::string list;
+    for (const auto& e : mesh_export_extensions()) list += (list.empty() ? "" : " ") + e;
+    throw UsageError("--export " + path + ": unknown format" + (ext.empty() ? std::string(" (no extension)") : " '" + ext + "'") +
+                     "; supported: " + list);
+}
+
+void export_mesh(const std::vector<std::string>& paths, const mesh::SolidMesh& m) {
+    std::vector<std::pair<std::string, std::string>> all;
+    std::set<std::string> seen;
+    for (const auto& p : paths)
+        for (auto& f : mesh_export_files(p, m)) {
+            if (!seen.insert(f.first).second) throw UsageError("--export: " + f.first + " would be written twice");
+            all.push_back(std::move(f));
+        }
+    for (const auto& [path, bytes] : all) cli::write_file_atomically(path, bytes);
+}
+
+}  // namespace ew::io

@@ -1,0 +1,131 @@
+#include "mesh/solid_mesh.hpp"
+
+#include "core/errors.hpp"
+#include "mesh/hex_geometry.hpp"
+
+#include <cmath>
+
+namespace ew::mesh {
+namespace {
+
+io::IntArray one_based(const std::vector<int>& v) {
+    std::vector<std::int64_t> d(v.begin(), v.end());
+    for (auto& x : d) ++x;
+    return io::IntArray::column(std::move(d));
+}
+
+// A 1-based index vector (a column, a row or empty) -> 0-based, each in 1..n.
+std::vector<int> index_vector(const io::MatFile& f, const std::string& name, int n, const char* what) {
+    io::IntArray a = f.ints(name);
+    if (!a.data.empty() && a.cols != 1 && a.rows != 1)
+        throw DataError(name + ": expected an index vector, got " + std::to_string(a.rows) + "x" + std::to_string(a.cols));
+    std::vector<int> out;
+    out.reserve(a.data.size());
+    for (size_t i = 0; i < a.data.size(); ++i) {
+        auto v = a.data[i];
+        if (v < 1 || v > n)
+            throw DataError(name + "(" + std::to_string(i + 1) + ") = " + std::to_string(v) + " is not " + what + " (1.." +
+                            std::to_string(n) + ")");
+        out.push_back(static_cast<int>(v - 1));
+    }
+    return out;
+}
+
+long positive_int(const io::MatFile& f, const std::string& name) {
+    io::IntArray a = f.ints(name);
+    if (a.data.size() != 1) throw DataError(name + ": expected one integer, got " + std::to_string(a.data.size()) + " values");
+    return static_cast<long>(a.data[0]);
+}
+
+}  // namespace
+
+const char* to_string(SolidType t) { return t == SolidType::H8 ? "H8" : "H20"; }
+
+void put_solid_mesh(io::MatFile& file, const SolidMesh& m, const std::string& prefix) {
+    file.set(prefix + "nodes", Eigen::MatrixXd(m.nodes));
+    io::IntArray el;
+    el.rows = m.elements.rows();
+    el.cols = m.elements.cols();
+    el.data.resize(static_cast<size_t>(el.rows * el.cols));
+    for (Eigen::Index j = 0; j < el.cols; ++j)
+        for (Eigen::Index i = 0; i < el.rows; ++i) el.data[static_cast<size_t>(i + j * el.rows)] = m.elements(i, j) + 1;
+    file.set(prefix + "elements", std::move(el));
+    file.set(prefix + "element_type", std::string(to_string(m.type)));
+    file.set(prefix + "sectors", io::IntArray::column({m.sectors}));
+    file.set(prefix + "section_nodes", io::IntArray::column({m.section_nodes}));
+    file.set(prefix + "node_section", one_based(m.node_section));
+    Eigen::MatrixXd theta(static_cast<Eigen::Index>(m.node_theta.size()), 1);
+    for (size_t i = 0; i < m.node_theta.size(); ++i) theta(static_cast<Eigen::Index>(i), 0) = m.node_theta[i];
+    file.set(prefix + "node_theta", std::move(theta));
+    file.set(prefix + "tread_nodes", one_based(m.tread_nodes));
+    file.set(prefix + "flange_back_nodes", one_based(m.flange_back_nodes));
+    file.set(prefix + "contact_nodes", one_based(m.contact_nodes));
+    file.set(prefix + "R0", io::scalar_value(m.R0));
+    file.set(prefix + "perturbation", m.perturbation);
+    put_section_mesh(file, m.section, prefix + "section_");
+}
+
+SolidMesh get_solid_mesh(const io::MatFile& f, const std::string& p) {
+    SolidMesh m;
+    const std::string& type = f.text(p + "element_type");
+    if (type == "H8") m.type = SolidType::H8;
+    else if (type == "H20") m.type = SolidType::H20;
+    else throw DataError(p + "element_type: expected 'H8' or 'H20', got '" + type + "'");
+
+    const Eigen::MatrixXd& nodes = f.dense(p + "nodes");
+    if (nodes.cols() != 3 || nodes.rows() < 8)
+        throw DataError(p + "nodes: expected N x 3 (x, y, z) with N >= 8, got " + std::to_string(nodes.rows()) + "x" +
+                        std::to_string(nodes.cols()));
+    for (Eigen::Index i = 0; i < nodes.rows(); ++i)
+        if (!nodes.row(i).allFinite()) throw DataError(p + "nodes: node " + std::to_string(i + 1) + " has a non-finite coordinate");
+    m.nodes = nodes;
+    const int n = m.num_nodes(), npe = nodes_per_element(m.type);
+
+    io::IntArray el = f.ints(p + "elements");
+    if (el.cols != npe || el.rows < 1)
+        throw DataError(p + "elements: expected E x " + std::to_string(npe) + " for " + type + ", got " +
+                        std::to_string(el.rows) + "x" + std::to_string(el.cols));
+    m.elements.resize(el.rows, el.cols);
+    for (Eigen::Index j = 0; j < el.cols; ++j)
+        for (Eigen::Index i = 0; i < el.rows; ++i) {
+            auto v = el(i, j);
+            if (v < 1 || v > n)
+                throw DataError(p + "elements(" + std::to_string(i + 1) + "," + std::to_string(j + 1) + ") = " +
+                                std::to_string(v) + " is not a node number (1.." + std::to_string(n) + ")");
+            m.elements(i, j) = static_cast<int>(v - 1);
+        }
+    for (int e = 0; e < m.num_elements(); ++e)
+        if (!(hex_jacobian_det(m, e, 0.0, 0.0, 0.0) > 0))
+            throw DataError(p + "elements: element " + std::to_string(e + 1) +
+                            " is inverted or degenerate (Jacobian <= 0 at its centre)");
+
+    m.section = get_section_mesh(f, p + "section_");
+    const long sectors = positive_int(f, p + "sectors");
+    if (sectors < 3) throw DataError(p + "sectors: " + std::to_string(sectors) + " (at least 3)");
+    m.sectors = static_cast<int>(sectors);
+    const long sn = positive_int(f, p + "section_nodes");
+    if (sn != m.section.num_nodes())
+        throw DataError(p + "section_nodes: " + std::to_string(sn) + ", but the section mesh has " +
+                        std::to_string(m.section.num_nodes()) + " nodes");
+    m.section_nodes = static_cast<int>(sn);
+
+    m.node_section = index_vector(f, p + "node_section", m.section_nodes, "a section node number");
+    if (static_cast<int>(m.node_section.size()) != n)
+        throw DataError(p + "node_section: " + std::to_string(m.node_section.size()) + " entries for " + std::to_string(n) + " nodes");
+    const Eigen::MatrixXd& theta = f.dense(p + "node_theta");
+    if (theta.size() != n)
+        throw DataError(p + "node_theta: " + std::to_string(theta.size()) + " entries for " + std::to_string(n) + " nodes");
+    if (!theta.allFinite()) throw DataError(p + "node_theta: non-finite angle");
+    m.node_theta.assign(theta.data(), theta.data() + theta.size());
+
+    m.tread_nodes = index_vector(f, p + "tread_nodes", n, "a node number");
+    m.flange_back_nodes = index_vector(f, p + "flange_back_nodes", n, "a node number");
+    m.contact_nodes = index_vector(f, p + "contact_nodes", n, "a node number");
+    if (m.contact_nodes.empty()) throw DataError(p + "contact_nodes: empty");
+    m.R0 = f.scalar(p + "R0");
+    if (!(m.R0 > 0) || !std::isfinite(m.R0)) throw DataError(p + "R0: expected a positive radius");
+    m.perturbation = f.text(p + "perturbation");
+    return m;
+}
+
+}  // namespace ew::mesh

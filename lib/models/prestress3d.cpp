@@ -1,0 +1,161 @@
+#include "models/prestress3d.hpp"
+
+#include "core/errors.hpp"
+
+#include <Eigen/CholmodSupport>
+#include <Eigen/QR>
+#include <algorithm>
+#include <cmath>
+#include <sstream>
+
+namespace ew::models {
+
+Eigen::MatrixXd rigid_motions(const Eigen::MatrixX3d& X) {
+    const Eigen::Index nn = X.rows();
+    Eigen::MatrixXd R = Eigen::MatrixXd::Zero(3 * nn, 6);
+    for (Eigen::Index a = 0; a < nn; ++a) {
+        const double x = X(a, 0), y = X(a, 1), z = X(a, 2);
+        for (int k = 0; k < 3; ++k) R(3 * a + k, k) = 1.0;
+        // w x X for w = e_x, e_y, e_z.
+        R(3 * a + 1, 3) = -z;
+        R(3 * a + 2, 3) = y;
+        R(3 * a + 0, 4) = z;
+        R(3 * a + 2, 4) = -x;
+        R(3 * a + 0, 5) = -y;
+        R(3 * a + 1, 5) = x;
+    }
+    return R;
+}
+
+namespace {
+
+// Six DOFs whose rows of R form a well-conditioned 6x6 block: candidates are the DOFs of
+// the nodes extreme in each coordinate; column-pivoted QR picks the six.
+std::vector<int> constrained_dofs(const Eigen::MatrixX3d& X, const Eigen::MatrixXd& R) {
+    std::vector<int> nodes;
+    for (int k = 0; k < 3; ++k) {
+        Eigen::Index imin, imax;
+        X.col(k).minCoeff(&imin);
+        X.col(k).maxCoeff(&imax);
+        nodes.push_back(static_cast<int>(imin));
+        nodes.push_back(static_cast<int>(imax));
+    }
+    std::sort(nodes.begin(), nodes.end());
+    nodes.erase(std::unique(nodes.begin(), nodes.end()), nodes.end());
+    const double L = std::max(1e-300, (X.colwise().maxCoeff() - X.colwise().minCoeff()).maxCoeff());
+    Eigen::MatrixXd C(6, 3 * nodes.size());
+    std::vector<int> dof;
+    for (size_t i = 0; i < nodes.size(); ++i)
+        for (int k = 0; k < 3; ++k) {
+            const int d = 3 * nodes[i] + k;
+            dof.push_back(d);
+            C.col(static_cast<Eigen::Index>(dof.size() - 1)) << R.row(d).head(3).transpose(),
+                R.row(d).tail(3).transpose() / L;
+        }
+    Eigen::ColPivHouseholderQR<Eigen::MatrixXd> qr(C);
+    if (qr.rank() < 6)
+        throw NumericalError("centrifugal prestress: the mesh's extreme nodes do not fix the six rigid motions "
+                             "(degenerate geometry)");
+    std::vector<int> out;
+    for (int i = 0; i < 6; ++i) out.push_back(dof[static_cast<size_t>(qr.colsPermutation().indices()(i))]);
+    std::sort(out.begin(), out.end());
+    return out;
+}
+
+}  // namespace
+
+Eigen::VectorXd solve_centrifugal_3d(const io::SparseReal& K, const Eigen::VectorXd& c, const io::SparseReal& M,
+                                     const Eigen::MatrixX3d& nodes) {
+    const Eigen::Index nd = K.rows();
+    if (nd == 0 || nd != 3 * nodes.rows() || K.cols() != nd || c.size() != nd || M.rows() != nd || M.cols() != nd)
+        throw UsageError("solve_centrifugal_3d: inconsistent sizes");
+    const Eigen::MatrixXd R = rigid_motions(nodes);
+    const std::vector<int> fixed = constrained_dofs(nodes, R);
+    std::vector<int> reduced(static_cast<size_t>(nd), -1);
+    int na = 0;
+    for (Eigen::Index i = 0; i < nd; ++i)
+        if (!std::binary_search(fixed.begin(), fixed.end(), static_cast<int>(i))) reduced[i] = na++;
+
+    // Lower triangle of the reduced K, built directly in compressed form (the map of kept
+    // DOFs is increasing, so row order is preserved).
+    io::SparseReal Kr(na, na);
+    {
+        Eigen::Index nnz = 0;
+        for (int j = 0; j < K.outerSize(); ++j)
+            if (reduced[j] >= 0)
+                for (io::SparseReal::InnerIterator it(K, j); it; ++it)
+                    nnz += it.row() >= j && reduced[it.row()] >= 0;
+        Kr.resizeNonZeros(nnz);
+        int* o = Kr.outerIndexPtr();
+        int* in = Kr.innerIndexPtr();
+        double* v = Kr.valuePtr();
+        int k = 0;
+        for (int j = 0; j < K.outerSize(); ++j) {
+            if (reduced[j] < 0) continue;
+            o[reduced[j]] = k;
+            for (io::SparseReal::InnerIterator it(K, j); it; ++it)
+                if (it.row() >= j && reduced[it.row()] >= 0) {
+                    in[k] = reduced[it.row()];
+                    v[k] = it.value();
+                    ++k;
+                }
+        }
+        o[na] = k;
+    }
+    Eigen::VectorXd cr(na);
+    for (Eigen::Index i = 0; i < nd; ++i)
+        if (reduced[i] >= 0) cr(reduced[i]) = c(i);
+
+    Eigen::VectorXd ur;
+    {
+        Eigen::CholmodSupernodalLLT<io::SparseReal, Eigen::Lower> llt;
+        llt.compute(Kr);
+        if (llt.info() != Eigen::Success)
+            throw NumericalError(
+                "centrifugal prestress: K is not positive definite once the six rigid motions are fixed "
+                "(disconnected mesh or zero-stiffness element?)");
+        ur = llt.solve(cr);
+        if (llt.info() != Eigen::Success || !ur.allFinite())
+            throw NumericalError("centrifugal prestress: the Cholesky solve failed");
+    }
+    Kr.resize(0, 0);
+    Kr.data().squeeze();
+
+    Eigen::VectorXd u = Eigen::VectorXd::Zero(nd);
+    for (Eigen::Index i = 0; i < nd; ++i)
+        if (reduced[i] >= 0) u(i) = ur(reduced[i]);
+    const Eigen::MatrixXd MR = M * R;
+    const Eigen::VectorXd coef = (R.transpose() * MR).ldlt().solve(MR.transpose() * u);
+    u -= R * coef;
+
+    // The reactions at the fixed DOFs are part of the residual: a load that is not
+    // self-equilibrated shows up here.
+    const Eigen::VectorXd res = K * u - c;
+    const double scale = c.norm() + 1e-300;
+    if (!(res.norm() <= 1e-8 * scale)) {
+        std::ostringstream msg;
+        msg << "centrifugal prestress: residual |K u1 - c| / |c| = " << res.norm() / scale
+            << " (the load is not self-equilibrated, or K is ill-conditioned)";
+        throw NumericalError(msg.str());
+    }
+    return u;
+}
+
+fe::SolidDofVector solid_element_dofs(const mesh::SolidMesh& mesh, int e, const Eigen::VectorXd& u) {
+    const int n = mesh::nodes_per_element(mesh.type);
+    fe::SolidDofVector v(3 * n);
+    for (int a = 0; a < n; ++a)
+        for (int k = 0; k < 3; ++k) v(3 * a + k) = u(3 * mesh.elements(e, a) + k);
+    return v;
+}
+
+std::vector<fe::GaussStresses> prestress3d_at_gauss_points(const mesh::SolidMesh& mesh, const Material& mat,
+                                                           const Eigen::VectorXd& u1) {
+    std::vector<fe::GaussStresses> out(static_cast<size_t>(mesh.num_elements()));
+    for (int e = 0; e < mesh.num_elements(); ++e)
+        out[static_cast<size_t>(e)] =
+            fe::solid_stress_at_gauss_points(fe::solid_geometry(mesh, e), mat, solid_element_dofs(mesh, e, u1), e);
+    return out;
+}
+
+}  // namespace ew::models
