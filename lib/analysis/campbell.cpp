@@ -82,6 +82,7 @@ CampbellResult campbell_axi(const models::AxiMatrices& m, const CampbellSpec& sp
             ++out.points;
             out.certified_points += g.certified ? 1 : 0;
             out.full_solver_points += g.used_full_solver ? 1 : 0;
+            out.refined_roots += g.refined;
             std::vector<solve::GyroRoot>& roots = g.roots;
             // Harmonic 0 is its own conjugate: its roots come in +-omega pairs that are the
             // same standing mode; keep the upper half.

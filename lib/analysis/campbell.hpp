@@ -49,7 +49,7 @@ struct CampbellResult {
     double fmax_hz = 0;
     std::vector<double> Omega, speed_kmh;
     std::vector<CampbellRoot> roots;  // by speed, then h, then signed frequency
-    int points = 0, certified_points = 0, full_solver_points = 0;
+    int points = 0, certified_points = 0, full_solver_points = 0, refined_roots = 0;
 };
 
 CampbellResult campbell_axi(const models::AxiMatrices& m, const CampbellSpec& spec);

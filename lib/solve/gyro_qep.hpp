@@ -48,6 +48,7 @@ struct GyroSolution {
     bool certified = false;       // Sturm count matched (only possible for symmetric Ks)
     int sturm_count = -1;         // roots in (-omega_max, omega_max), zero roots included
     bool used_full_solver = false;
+    int refined = 0;              // roots refined by Newton iteration in the full model
 };
 
 struct GyroOptions {

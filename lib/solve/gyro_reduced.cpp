@@ -240,7 +240,10 @@ GyroSolution GyroscopicSolver::solve(double Omega, GyroWorkspace& ws) const {
         // wander off to another root.
         bool real_root = r.omega.imag() == 0.0 && r.omega.real() != 0.0;
         double tol = I.opt.rel_tol * std::max(std::abs(r.omega.real()), I.opt.zero_band);
-        if (real_root && I.symmetric && r.error_estimate > tol) I.refine(r, Omega, ws.factor);
+        if (real_root && I.symmetric && r.error_estimate > tol) {
+            I.refine(r, Omega, ws.factor);
+            ++sol.refined;
+        }
     }
     detail::sort_roots(sol.roots);
     if (!I.symmetric) return sol;  // no inertia theorem for a non-symmetric stiffening

@@ -30,11 +30,11 @@ grep -Eq '^nodes +double +345x2' info.txt || fail "default mesh is not 345 nodes
 grep -Eq '^elements +int64 +294x4' info.txt || fail "default mesh is not 294 Q4: $(grep ^elements info.txt)"
 "$M" --dump --var R0 wheel.mat | grep -q '0.4264999999' || fail "R0 is not 426.5 mm"
 
-# Same bytes through a pipe, a file, any thread count, and with --builtin.
+# Same bytes through a pipe, a file, any thread count.
 "$P" -o wheel2.mat --threads 1 || fail "-o run failed"
 cmp -s wheel.mat wheel2.mat || fail "-o file differs from stdout"
 "$P" --threads 2 | cmp -s - wheel.mat || fail "--threads 2 changes the bytes"
-"$P" --builtin --wheel paper853 | "$M" | grep -q '^kind: section-mesh' || fail "--builtin --wheel paper853 failed"
+"$P" --wheel paper853 | "$EW_BIN/matdiff" - wheel.mat > /dev/null || fail "--wheel paper853 differs from the default"
 
 # Q8.
 "$P" --order 2 | "$M" | grep -Eq '^elements +int64 +294x8' || fail "--order 2 is not 294 Q8 elements"

@@ -86,8 +86,10 @@ int main(int argc, char** argv) {
         analysis::CampbellResult r = analysis::campbell_axi(m, cs);
         double dt = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
         char msg[200];
-        std::snprintf(msg, sizeof msg, "%d points (speed x harmonic), %zu roots, %.3f s; %d certified by Sturm count, %d by the full solver",
-                      r.points, r.roots.size(), dt, r.certified_points, r.full_solver_points);
+        std::snprintf(msg, sizeof msg,
+                      "%d points (speed x harmonic), %zu roots, %.3f s; %d certified by Sturm count, %d by the full "
+                      "solver; %d roots refined by Newton iteration",
+                      r.points, r.roots.size(), dt, r.certified_points, r.full_solver_points, r.refined_roots);
         ctx.detail(msg);
         if (r.certified_points < r.points && m.stiffening != models::Stiffening::Paper)
             ctx.warn(std::to_string(r.points - r.certified_points) + " points could not be certified by the Sturm count");

@@ -25,7 +25,7 @@ int main(int argc, char** argv) {
         {"strict", 0, "", "also compare the provenance variables", ""},
     };
     spec.examples = {
-        {"profile2mesh --builtin -o a.mat && profile2mesh --builtin | matdiff a.mat -",
+        {"profile2mesh -o a.mat && profile2mesh | matdiff a.mat -",
          "the mesher is deterministic: a file and a pipe agree exactly"},
     };
     spec.min_positional = 2;

@@ -21,8 +21,8 @@ int main(int argc, char** argv) {
         {"var", 0, "NAME", "with --dump: only this variable", ""},
     };
     spec.examples = {
-        {"profile2mesh --builtin | matinfo", "what the section mesher writes"},
-        {"profile2mesh --builtin | matinfo --dump --var R0", "the nominal rolling radius, exactly"},
+        {"profile2mesh | matinfo", "what the section mesher writes"},
+        {"profile2mesh | matinfo --dump --var R0", "the nominal rolling radius, exactly"},
     };
     spec.max_positional = 1;
     return ew::cli::run(argc, argv, spec, [](ew::cli::Context& ctx) {

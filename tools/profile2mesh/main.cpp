@@ -72,7 +72,6 @@ int main(int argc, char** argv) {
         "  -v prints nodes, elements, DOF, min angle and min scaled Jacobian.";
     spec.options = {
         {"wheel", 0, "NAME", "built-in wheel (share/eulerwheel/wheels/NAME.wheel)", "paper853"},
-        {"builtin", 0, "", "use the built-in wheel (the default unless -i/--profile is given)", ""},
         {"profile", 0, "FILE", "read a text profile from FILE ('-' = stdin); same as -i FILE", ""},
         {"units", 0, "mm|m", "units of a text profile's coordinates", "mm"},
         {"size", 0, "MM", "target element edge length in mm", fmt(g::kDefaultSizeMm)},
@@ -92,8 +91,8 @@ int main(int argc, char** argv) {
         const bool from_text = a.given("input") || a.given("profile");
         if (a.given("input") && a.given("profile"))
             throw ew::UsageError("give the text profile with -i FILE or --profile FILE, not both");
-        if (from_text && (a.given("wheel") || a.flag("builtin")))
-            throw ew::UsageError("--wheel/--builtin and a text profile (-i/--profile) exclude each other");
+        if (from_text && a.given("wheel"))
+            throw ew::UsageError("--wheel and a text profile (-i/--profile) exclude each other");
         if (!from_text && a.given("units"))
             throw ew::UsageError("--units applies to text profiles (-i/--profile); built-in wheels are in mm");
         const double size = a.real("size", 0.05, 1000.0) * 1e-3;
