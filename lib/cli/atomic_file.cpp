@@ -33,9 +33,39 @@ void install_handlers_once() {
 
 std::string reason() { return std::strerror(errno); }
 
+// Devices and pipes (-o /dev/null, -o /dev/stdout, a FIFO) cannot be replaced by a
+// rename, and must not be: write to them in place.
+bool is_special_file(const std::string& path) {
+    struct stat st;
+    return stat(path.c_str(), &st) == 0 && !S_ISREG(st.st_mode);
+}
+
+void write_in_place(const std::string& path, const std::string& bytes) {
+    int fd = ::open(path.c_str(), O_WRONLY);
+    if (fd < 0) throw std::runtime_error("cannot write " + path + ": " + reason());
+    const char* p = bytes.data();
+    size_t left = bytes.size();
+    while (left > 0) {
+        ssize_t n = ::write(fd, p, left);
+        if (n < 0 && errno == EINTR) continue;
+        if (n < 0) {
+            std::string why = reason();
+            close(fd);
+            throw std::runtime_error("cannot write " + path + ": " + why);
+        }
+        p += n;
+        left -= static_cast<size_t>(n);
+    }
+    close(fd);
+}
+
 }  // namespace
 
 void write_file_atomically(const std::string& path, const std::string& bytes) {
+    if (is_special_file(path)) {
+        write_in_place(path, bytes);
+        return;
+    }
     install_handlers_once();
     std::string tmpl = path + ".tmp.XXXXXX";
     if (tmpl.size() >= sizeof(g_temp_path)) throw std::runtime_error("output path too long: " + path);
