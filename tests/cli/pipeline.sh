@@ -110,4 +110,14 @@ quiet_head "campbell --tsv | head -1" -- "$BIG" "-1"
 quiet_head "campbell (container) | head -c 100" -- "campbell $CA -i axi.mat" "-c 100"
 quiet_head "matinfo --dump | head -1" -- "matinfo --dump axi.mat" "-1"
 
+# ---- -o to a device or a pipe ------------------------------------------------------------------
+# The atomic write (temporary + rename) must not replace a FIFO or a device by a regular file.
+mkfifo out.fifo
+(cat out.fifo > from_fifo.mat) &
+reader=$!
+profile2mesh -o out.fifo 2> fifo.err && pass || { fail "profile2mesh -o FIFO failed"; show fifo.err; }
+wait $reader
+[ -p out.fifo ] && pass || fail "-o FIFO replaced the FIFO by a regular file"
+kind_is from_fifo.mat section-mesh
+
 finish
