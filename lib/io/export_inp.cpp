@@ -7,6 +7,7 @@
 namespace ew::io {
 namespace {
 
+// CalculiX reads at most 20 characters per entry (append_real_width).
 // Abaqus reads at most 16 entries per data line; longer element lines continue on the next
 // line after a trailing comma.
 void node_set(std::string& o, const char* name, const std::vector<int>& nodes) {
@@ -38,7 +39,7 @@ std::string inp_text(const mesh::SolidMesh& m, const InpOptions& opt) {
         text::append_int(o, i + 1);
         for (int c = 0; c < 3; ++c) {
             o += ", ";
-            text::append_real(o, m.nodes(i, c));
+            text::append_real_width(o, m.nodes(i, c), 20);
         }
         o += '\n';
     }

@@ -14,6 +14,16 @@ inline void append_real(std::string& out, double v) {
     out.append(b, r.ptr);
 }
 
+// Readers with fixed field widths (CalculiX: 20 characters per entry) get the shortest
+// round-trip form when it fits, else the most significant digits that fit (only values
+// with a long exponent or many leading zeros lose their last bits).
+inline void append_real_width(std::string& out, double v, int width) {
+    char b[40];
+    auto r = std::to_chars(b, b + sizeof b, v);
+    for (int prec = 16; r.ptr - b > width && prec > 0; --prec) r = std::to_chars(b, b + sizeof b, v, std::chars_format::general, prec);
+    out.append(b, r.ptr);
+}
+
 inline void append_int(std::string& out, std::int64_t v) {
     char b[24];
     auto r = std::to_chars(b, b + sizeof b, v);

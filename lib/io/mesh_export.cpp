@@ -9,7 +9,11 @@
 
 #include <algorithm>
 #include <cctype>
+#include <cerrno>
+#include <cstring>
 #include <set>
+#include <stdexcept>
+#include <unistd.h>
 
 namespace ew::io {
 namespace {
@@ -55,6 +59,13 @@ void export_mesh(const std::vector<std::string>& paths, const mesh::SolidMesh& m
             if (!seen.insert(f.first).second) throw UsageError("--export: " + f.first + " would be written twice");
             all.push_back(std::move(f));
         }
+    // A directory that cannot take the file is found before anything is written.
+    for (const auto& f : all) {
+        const auto slash = f.first.find_last_of('/');
+        const std::string dir = slash == std::string::npos ? "." : (slash == 0 ? "/" : f.first.substr(0, slash));
+        if (access(dir.c_str(), W_OK | X_OK) != 0)
+            throw std::runtime_error("cannot write " + f.first + ": " + std::strerror(errno));
+    }
     for (const auto& [path, bytes] : all) cli::write_file_atomically(path, bytes);
 }
 

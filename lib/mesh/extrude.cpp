@@ -59,6 +59,8 @@ SolidMesh revolve(const SectionMesh& sec, int sectors) {
     const int nm = static_cast<int>(mids.size());
     const int ring = ns + nm;  // nodes per sector: one full station, then (H20) one mid station
     const int stations = m.type == SolidType::H8 ? sectors : 2 * sectors;
+    if (static_cast<long long>(ring) * sectors > 2'000'000'000LL)
+        throw UsageError("sectors: " + std::to_string(sectors) + " x " + std::to_string(ring) + " nodes per sector is too many nodes");
     const int N = ring * sectors;
 
     m.nodes.resize(N, 3);

@@ -52,7 +52,7 @@ void put_solid_mesh(io::MatFile& file, const SolidMesh& m, const std::string& pr
     file.set(prefix + "elements", std::move(el));
     file.set(prefix + "element_type", std::string(to_string(m.type)));
     file.set(prefix + "sectors", io::IntArray::column({m.sectors}));
-    file.set(prefix + "section_nodes", io::IntArray::column({m.section_nodes}));
+    file.set(prefix + "station_nodes", io::IntArray::column({m.section_nodes}));
     file.set(prefix + "node_section", one_based(m.node_section));
     Eigen::MatrixXd theta(static_cast<Eigen::Index>(m.node_theta.size()), 1);
     for (size_t i = 0; i < m.node_theta.size(); ++i) theta(static_cast<Eigen::Index>(i), 0) = m.node_theta[i];
@@ -103,9 +103,9 @@ SolidMesh get_solid_mesh(const io::MatFile& f, const std::string& p) {
     const long sectors = positive_int(f, p + "sectors");
     if (sectors < 3) throw DataError(p + "sectors: " + std::to_string(sectors) + " (at least 3)");
     m.sectors = static_cast<int>(sectors);
-    const long sn = positive_int(f, p + "section_nodes");
+    const long sn = positive_int(f, p + "station_nodes");
     if (sn != m.section.num_nodes())
-        throw DataError(p + "section_nodes: " + std::to_string(sn) + ", but the section mesh has " +
+        throw DataError(p + "station_nodes: " + std::to_string(sn) + ", but the section mesh has " +
                         std::to_string(m.section.num_nodes()) + " nodes");
     m.section_nodes = static_cast<int>(sn);
 

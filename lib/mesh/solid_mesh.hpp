@@ -9,7 +9,12 @@
 //   element_type     'H8' or 'H20'
 //   sectors          1x1 int64: number of sectors N_s; sector k is sector 0 turned by
 //                    2 pi k / N_s about z, node for node (exactly cyclic)
-//   section_nodes    1x1 int64: nodes per angular station (nodes of one section ring)
+//   station_nodes    1x1 int64: nodes per angular station (nodes of one section ring;
+//                    SolidMesh::section_nodes; not "section_nodes", which is the
+//                    section's own node table below). H20: the nodes of sector k are
+//                    k*(n + c) + [0, n) at theta_k (the whole section) then
+//                    k*(n + c) + n + [0, c) at mid-angle (its c corner nodes, in
+//                    section order); node_section/node_theta say which is which
 //   node_section     N x 1 int64: the section-mesh node each 3-D node comes from
 //   node_theta       N x 1 double: its angle [rad]
 //   tread_nodes, flange_back_nodes  int64 columns (all 3-D nodes on those surfaces)

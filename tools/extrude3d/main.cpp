@@ -1,0 +1,124 @@
+// extrude3d: a section mesh -> the 3-D solid of revolution (hexahedra), with exports.
+#include "cli/tool.hpp"
+#include "core/errors.hpp"
+#include "io/container.hpp"
+#include "io/mesh_export.hpp"
+#include "mesh/extrude.hpp"
+#include "mesh/section_mesh.hpp"
+#include "mesh/solid_mesh.hpp"
+
+#include <algorithm>
+#include <cctype>
+#include <chrono>
+#include <cstdio>
+
+namespace {
+
+std::vector<std::string> split_exports(const std::string& list) {
+    std::vector<std::string> out;
+    size_t start = 0;
+    while (true) {
+        const size_t comma = list.find(',', start);
+        std::string item = list.substr(start, comma == std::string::npos ? std::string::npos : comma - start);
+        if (item.empty()) throw ew::UsageError("--export: empty file name in '" + list + "'");
+        out.push_back(item);
+        if (comma == std::string::npos) break;
+        start = comma + 1;
+    }
+    return out;
+}
+
+// UsageError for an unsupported extension, before any work is done.
+void check_extension(const std::string& path) {
+    const auto slash = path.find_last_of('/');
+    const auto dot = path.find_last_of('.');
+    std::string ext = dot == std::string::npos || (slash != std::string::npos && dot < slash) ? "" : path.substr(dot);
+    for (auto& c : ext) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+    const auto& all = ew::io::mesh_export_extensions();
+    if (std::find(all.begin(), all.end(), ext) != all.end()) return;
+    std::string list;
+    for (const auto& e : all) list += (list.empty() ? "" : " ") + e;
+    throw ew::UsageError("--export " + path + ": unknown format" +
+                         (ext.empty() ? std::string(" (no extension)") : " '" + ext + "'") + "; supported: " + list);
+}
+
+std::string ms(double s) {
+    char b[32];
+    std::snprintf(b, sizeof b, "%.1f ms", s * 1e3);
+    return b;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+    ew::cli::Spec spec;
+    spec.name = "extrude3d";
+    spec.purpose = "revolve a section mesh into a 3-D solid mesh of hexahedra (Model 1's geometry)";
+    spec.synopsis = "extrude3d [--sectors N] [--export FILE[,FILE...]] [-i FILE] [-o FILE]";
+    spec.description =
+        "  Reads a section-mesh container (profile2mesh) and writes a solid-mesh container (SI\n"
+        "  units, m): the section (z, r) revolved about the z axis into N equal sectors,\n"
+        "  (x, y, z) = (r cos t, r sin t, z). Q4 sections give 8-node hexahedra (H8), Q8\n"
+        "  sections 20-node hexahedra (H20, with a station of the section's corner nodes at\n"
+        "  mid-angle), corner order of VTK/Abaqus with positive Jacobian. Nodes are numbered\n"
+        "  sector by sector (H8: station k holds nodes k*n+1..(k+1)*n of an n-node section), so\n"
+        "  sector k is sector 0 turned by 2 pi k / N node for node, bit for bit. The paper's\n"
+        "  model is the default: 345-node section x 132 sectors = 45,540 nodes, 38,808 H8.\n"
+        "\n"
+        "  The section's sets are carried into 3-D: tread_nodes and flange_back_nodes at every\n"
+        "  station, contact_nodes the circle of the contact point by increasing angle, and R0.\n"
+        "  A section that reaches the axis (r = 0) is refused: solids through the axis need\n"
+        "  wheelset meshes, which are not supported yet.\n"
+        "\n"
+        "  --export writes, by each file's extension (comma-separated list for several):\n"
+        "    .vtu   VTK XML unstructured grid (ParaView), node sets as 0/1 point arrays\n"
+        "    .msh   Gmsh 2.2 ASCII, node sets as physical groups of points\n"
+        "    .inp   CalculiX/Abaqus deck (C3D8/C3D20, NSETs TREAD CONTACT FLANGE_BACK, steel\n"
+        "           E = 210 GPa, nu = 0.3, rho = 7850 kg/m^3, a free-free *FREQUENCY step):\n"
+        "           ccx -i NAME runs it as is\n"
+        "    .stl .ply .obj .gltf .glb   the boundary surface as triangles (assimp; a .gltf\n"
+        "           comes with its NAME.bin buffer)\n"
+        "  Every file is built in memory and written through a temporary, so a failure leaves\n"
+        "  none behind. The container still goes to stdout or -o.\n"
+        "  -v prints the sizes and the time taken.";
+    spec.options = {
+        {"sectors", 0, "N", "number of sectors around the axis (>= 3)", "132"},
+        {"export", 0, "FILE[,FILE]", "also write the mesh to FILE, format by extension (see above)", ""},
+    };
+    spec.examples = {
+        {"profile2mesh | extrude3d > wheel.solid.mat", "the paper's 3-D wheel: 45,540 nodes, 38,808 H8 elements"},
+        {"profile2mesh --size 30 | extrude3d --sectors 24 --export wheel.vtu,wheel.stl -o coarse.solid.mat",
+         "a coarse model, with a ParaView file and an STL surface"},
+        {"profile2mesh --order 2 | extrude3d --sectors 48 -v | matinfo", "20-node bricks, summarised"},
+        {"profile2mesh | extrude3d --export wheel.inp,wheel.msh -o wheel.solid.mat",
+         "the paper's mesh for CalculiX (ccx -i wheel) and for Gmsh"},
+    };
+    spec.reads_input = true;
+    return ew::cli::run(argc, argv, spec, [](ew::cli::Context& ctx) {
+        const auto& a = ctx.args();
+        const int sectors = static_cast<int>(a.integer("sectors", 3, 100000));
+        std::vector<std::string> exports;
+        if (a.given("export")) exports = split_exports(a.str("export"));
+        for (const auto& p : exports) check_extension(p);
+
+        ew::io::MatFile in = ctx.read_container();
+        ew::io::expect_kind(in, "section-mesh", ctx.input_name());
+        const ew::mesh::SectionMesh section = ew::mesh::get_section_mesh(in);
+
+        const auto t0 = std::chrono::steady_clock::now();
+        const ew::mesh::SolidMesh m = ew::mesh::revolve(section, sectors);
+        const auto t1 = std::chrono::steady_clock::now();
+        ctx.detail(std::to_string(section.num_nodes()) + "-node " + ew::mesh::to_string(section.type) + " section x " +
+                   std::to_string(sectors) + " sectors: " + std::to_string(m.num_nodes()) + " nodes, " +
+                   std::to_string(m.num_elements()) + " " + ew::mesh::to_string(m.type) + " elements, " +
+                   std::to_string(3L * m.num_nodes()) + " DOF (" + ms(std::chrono::duration<double>(t1 - t0).count()) + ")");
+        if (!exports.empty()) {
+            ew::io::export_mesh(exports, m);
+            const auto t2 = std::chrono::steady_clock::now();
+            ctx.detail("exported " + a.str("export") + " (" + ms(std::chrono::duration<double>(t2 - t1).count()) + ")");
+        }
+        ew::io::MatFile out = ew::io::make_container("solid-mesh", "SI: m", ctx.provenance(), &in);
+        ew::mesh::put_solid_mesh(out, m);
+        ctx.write_container(out);
+    });
+}
