@@ -191,14 +191,26 @@ Fe3dMatrices assemble_fe3d(const mesh::SolidMesh& mesh, const Material& material
         }
     });
     expand_scalar(pat, vm, out.M);
-    expand_scalar(pat, vg, out.G);
+    {
+        // G is skew in the continuum (int rho d_theta(N_a N_b) dV = 0 over the closed
+        // ring); H8 integrates that exactly, but on curved H20 the 3x3x3 rule leaves a
+        // symmetric part of ~1e-4 |G| that would act as spurious damping. Keep the skew part.
+        Values skew(nz);
+        for (int b = 0; b < nn; ++b)
+            for (int q = pat.outer[b]; q < pat.outer[b + 1]; ++q) {
+                const int a = pat.inner[static_cast<size_t>(q)];
+                skew[static_cast<size_t>(q)] =
+                    0.5 * (vg[static_cast<size_t>(q)] - vg[static_cast<size_t>(pat.slot(b, a))]);
+            }
+        expand_scalar(pat, skew, out.G);
+    }
     expand_scalar(pat, vb1, out.B1);
     expand_blocks(pat, vk, out.K);
     Values().swap(vk);
     Values().swap(vm);
     Values().swap(vg);
 
-    out.u1 = solve_centrifugal_3d(out.K, out.c, out.M, mesh.nodes);
+    out.u1 = solve_centrifugal_3d(out.K, out.c, out.M, mesh);
 
     // Pass 2: the initial-stress kernel of sigma(u1).
     Values vkg(nz, 0.0);

@@ -29,22 +29,37 @@ Eigen::VectorXd column(const io::MatFile& f, const std::string& name, Eigen::Ind
 
 }  // namespace
 
-void put_fe3d_matrices(io::MatFile& file, const Fe3dMatrices& m) {
+namespace {
+
+template <class Src>
+void put(io::MatFile& file, Src&& m, bool release) {
     file.set("stiffening", std::string(to_string(m.stiffening)));
     file.set("E", io::scalar_value(m.material.E));
     file.set("nu", io::scalar_value(m.material.nu));
     file.set("rho", io::scalar_value(m.material.rho));
-    file.set("M", m.M);
-    file.set("K", m.K);
-    file.set("G", m.G);
-    file.set("B1", m.B1);
-    file.set("B2", m.B2);
-    file.set("Kg", m.Kg);
-    file.set("Ks", m.Ks);
+    auto sparse = [&](const char* name, const io::SparseReal& A) {
+        file.set(name, A);
+        if (release) {
+            io::SparseReal empty;
+            const_cast<io::SparseReal&>(A).swap(empty);
+        }
+    };
+    sparse("M", m.M);
+    sparse("K", m.K);
+    sparse("G", m.G);
+    sparse("B1", m.B1);
+    sparse("B2", m.B2);
+    sparse("Kg", m.Kg);
+    sparse("Ks", m.Ks);
     file.set("c", Eigen::MatrixXd(m.c));
     file.set("u1", Eigen::MatrixXd(m.u1));
     mesh::put_solid_mesh(file, m.mesh, "mesh_");
 }
+
+}  // namespace
+
+void put_fe3d_matrices(io::MatFile& file, const Fe3dMatrices& m) { put(file, m, false); }
+void put_fe3d_matrices(io::MatFile& file, Fe3dMatrices&& m) { put(file, m, true); }
 
 Fe3dMatrices get_fe3d_matrices(const io::MatFile& file) {
     Fe3dMatrices m;

@@ -7,7 +7,9 @@
 // Container kind "fe3d-matrices", SI units. Variables:
 //   M    int rho N^T N dV                                           [kg]
 //   K    linear isotropic elastic stiffness                         [N/m]
-//   G    int rho N^T d_theta N dV, d_theta = -y d/dx + x d/dy (skew)  [kg]
+//   G    int rho N^T d_theta N dV, d_theta = -y d/dx + x d/dy: its    [kg]
+//        skew part, exactly skew (the symmetric part vanishes in the continuum and
+//        is a quadrature error on curved H20)
 //   B1   int rho N^T (x d/dx + y d/dy) N dV (not symmetric)         [kg]
 //   B2   int rho (d_theta N)^T (d_theta N) dV                       [kg]
 //   Kg   initial-stress stiffness of sigma(u1), at Omega = 1        [kg]
@@ -34,6 +36,9 @@ struct Fe3dMatrices {
 };
 
 void put_fe3d_matrices(io::MatFile& file, const Fe3dMatrices& m);
+// The same, releasing each matrix of `m` once it is in `file` (at the paper's size this
+// keeps one copy of the matrices in memory instead of two).
+void put_fe3d_matrices(io::MatFile& file, Fe3dMatrices&& m);
 Fe3dMatrices get_fe3d_matrices(const io::MatFile& file);  // checks sizes and values: DataError
 
 }  // namespace ew::models

@@ -4,6 +4,8 @@
 
 #include <Eigen/CholmodSupport>
 #include <Eigen/QR>
+#include <Eigen/SparseCholesky>
+#include <numbers>
 #include <algorithm>
 #include <cmath>
 #include <sstream>
@@ -62,14 +64,10 @@ std::vector<int> constrained_dofs(const Eigen::MatrixX3d& X, const Eigen::Matrix
     return out;
 }
 
-}  // namespace
-
-Eigen::VectorXd solve_centrifugal_3d(const io::SparseReal& K, const Eigen::VectorXd& c, const io::SparseReal& M,
-                                     const Eigen::MatrixX3d& nodes) {
+// The general path: six DOFs fixed, CHOLMOD on the rest (lower triangle).
+Eigen::VectorXd solve_fixed(const io::SparseReal& K, const Eigen::VectorXd& c, const Eigen::MatrixX3d& nodes,
+                            const Eigen::MatrixXd& R) {
     const Eigen::Index nd = K.rows();
-    if (nd == 0 || nd != 3 * nodes.rows() || K.cols() != nd || c.size() != nd || M.rows() != nd || M.cols() != nd)
-        throw UsageError("solve_centrifugal_3d: inconsistent sizes");
-    const Eigen::MatrixXd R = rigid_motions(nodes);
     const std::vector<int> fixed = constrained_dofs(nodes, R);
     std::vector<int> reduced(static_cast<size_t>(nd), -1);
     int na = 0;
@@ -124,6 +122,106 @@ Eigen::VectorXd solve_centrifugal_3d(const io::SparseReal& K, const Eigen::Vecto
     Eigen::VectorXd u = Eigen::VectorXd::Zero(nd);
     for (Eigen::Index i = 0; i < nd; ++i)
         if (reduced[i] >= 0) u(i) = ur(reduced[i]);
+    return u;
+}
+
+// The cyclic path (see the header). Returns an empty vector if the mesh is not exactly
+// cyclic, so that the caller falls back to the general path.
+Eigen::VectorXd solve_cyclic(const io::SparseReal& K, const Eigen::VectorXd& c, const mesh::SolidMesh& mesh) {
+    const int nn = mesh.num_nodes(), N = mesh.sectors;
+    if (N < 3 || nn % N != 0) return {};
+    const int ring = nn / N;
+    const Eigen::MatrixX3d& X = mesh.nodes;
+    const double scale = X.cwiseAbs().maxCoeff();
+    std::vector<double> cs(static_cast<size_t>(N)), sn(static_cast<size_t>(N));
+    for (int k = 0; k < N; ++k) {
+        const double t = 2.0 * std::numbers::pi * k / N;
+        cs[static_cast<size_t>(k)] = std::cos(t);
+        sn[static_cast<size_t>(k)] = std::sin(t);
+    }
+    for (int a = 0; a < nn; ++a) {
+        const int k = a / ring, i = a % ring;
+        const double cx = cs[static_cast<size_t>(k)], sx = sn[static_cast<size_t>(k)];
+        const double ex = cx * X(i, 0) - sx * X(i, 1) - X(a, 0), ey = sx * X(i, 0) + cx * X(i, 1) - X(a, 1),
+                     ez = X(i, 2) - X(a, 2);
+        if (std::abs(ex) + std::abs(ey) + std::abs(ez) > 1e-12 * scale) return {};
+    }
+    // T: full DOF 3a + p = sum_q R_k(p, q) v(3i + q).
+    const int nr = 3 * ring;
+    io::SparseReal T(3 * static_cast<Eigen::Index>(nn), nr);
+    {
+        std::vector<Eigen::Triplet<double>> t;
+        t.reserve(static_cast<size_t>(9) * nn);
+        for (int a = 0; a < nn; ++a) {
+            const int k = a / ring, i = a % ring;
+            const double cx = cs[static_cast<size_t>(k)], sx = sn[static_cast<size_t>(k)];
+            const double Rk[3][3] = {{cx, -sx, 0}, {sx, cx, 0}, {0, 0, 1}};
+            for (int p = 0; p < 3; ++p)
+                for (int q = 0; q < 3; ++q)
+                    if (Rk[p][q] != 0.0) t.emplace_back(3 * a + p, 3 * i + q, Rk[p][q]);
+        }
+        T.setFromTriplets(t.begin(), t.end());
+    }
+    const io::SparseReal KT = K * T;
+    io::SparseReal Kr = io::SparseReal(T.transpose()) * KT;
+    const Eigen::VectorXd cr = T.transpose() * c;
+    // The cyclic subspace keeps two rigid motions, the axial translation and the spin:
+    // fix u_z and u_y (tangential: station 0 is at theta = 0) of the sector-0 node of
+    // largest radius on station 0.
+    int best = -1;
+    for (int i = 0; i < ring; ++i)
+        if (std::abs(X(i, 1)) <= 1e-12 * scale && (best < 0 || X(i, 0) > X(best, 0))) best = i;
+    if (best < 0 || !(X(best, 0) > 0)) return {};
+    const int fixed[2] = {3 * best + 1, 3 * best + 2};
+    std::vector<int> keep(static_cast<size_t>(nr), -1);
+    int na = 0;
+    for (int d = 0; d < nr; ++d)
+        if (d != fixed[0] && d != fixed[1]) keep[static_cast<size_t>(d)] = na++;
+    std::vector<Eigen::Triplet<double>> t;
+    for (int j = 0; j < Kr.outerSize(); ++j)
+        for (io::SparseReal::InnerIterator it(Kr, j); it; ++it)
+            if (keep[it.row()] >= 0 && keep[j] >= 0) t.emplace_back(keep[it.row()], keep[j], it.value());
+    io::SparseReal Ka(na, na);
+    Ka.setFromTriplets(t.begin(), t.end());
+    Eigen::VectorXd ca(na);
+    for (int d = 0; d < nr; ++d)
+        if (keep[static_cast<size_t>(d)] >= 0) ca(keep[static_cast<size_t>(d)]) = cr(d);
+    Eigen::SimplicialLDLT<io::SparseReal> ldlt(Ka);
+    if (ldlt.info() != Eigen::Success || (ldlt.vectorD().array() <= 0).any())
+        throw NumericalError(
+            "centrifugal prestress: K is singular beyond the rigid motions (disconnected mesh or zero-stiffness "
+            "element?)");
+    const Eigen::VectorXd va = ldlt.solve(ca);
+    Eigen::VectorXd v = Eigen::VectorXd::Zero(nr);
+    for (int d = 0; d < nr; ++d)
+        if (keep[static_cast<size_t>(d)] >= 0) v(d) = va(keep[static_cast<size_t>(d)]);
+    return T * v;
+}
+
+}  // namespace
+
+Eigen::VectorXd solve_centrifugal_3d(const io::SparseReal& K, const Eigen::VectorXd& c, const io::SparseReal& M,
+                                     const mesh::SolidMesh& mesh, bool allow_cyclic) {
+    const Eigen::Index nd = K.rows();
+    if (nd == 0 || nd != 3 * mesh.nodes.rows() || K.cols() != nd || c.size() != nd || M.rows() != nd ||
+        M.cols() != nd)
+        throw UsageError("solve_centrifugal_3d: inconsistent sizes");
+    const Eigen::MatrixXd R = rigid_motions(mesh.nodes);
+    {
+        // A mesh that is not balanced about the axis has a centrifugal resultant: no
+        // static free-free solution exists.
+        const Eigen::VectorXd f = R.transpose() * c;
+        const double L = (mesh.nodes.colwise().maxCoeff() - mesh.nodes.colwise().minCoeff()).maxCoeff();
+        const double unbalance = f.head(3).norm() + f.tail(3).norm() / L;
+        if (!(unbalance <= 1e-10 * c.cwiseAbs().sum())) {
+            std::ostringstream msg;
+            msg << "centrifugal prestress: the mesh is not balanced about the axis (centrifugal resultant "
+                << f.head(3).norm() << " N and moment " << f.tail(3).norm() << " N m per (rad/s)^2)";
+            throw NumericalError(msg.str());
+        }
+    }
+    Eigen::VectorXd u = allow_cyclic ? solve_cyclic(K, c, mesh) : Eigen::VectorXd();
+    if (u.size() == 0) u = solve_fixed(K, c, mesh.nodes, R);
     const Eigen::MatrixXd MR = M * R;
     const Eigen::VectorXd coef = (R.transpose() * MR).ldlt().solve(MR.transpose() * u);
     u -= R * coef;

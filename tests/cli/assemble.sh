@@ -81,7 +81,8 @@ expect 2 "--E" -- "$A" --E 0
 expect 2 "--rho" -- "$A" --rho -1
 expect 2 "--stiffening" -- "$A" --stiffening lagrange
 expect 2 "--kinematics" -- "$A" --kinematics fast
-expect 2 "not implemented yet: --model fe3d" -- "$A" --model fe3d
+expect 3 "--model fe3d needs a solid-mesh" -- "$A" --model fe3d -i mesh.mat
+expect 2 "--kinematics" -- "$A" --model fe3d --kinematics paper -i mesh.mat
 expect 2 "--model" -- "$A" --model foo
 
 # A failing run leaves no -o file.

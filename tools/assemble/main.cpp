@@ -5,6 +5,8 @@
 #include "mesh/section_mesh.hpp"
 #include "models/axi_assembly.hpp"
 #include "models/axi_matrices.hpp"
+#include "mesh/solid_mesh.hpp"
+#include "models/fe3d_assembly.hpp"
 
 #include <chrono>
 #include <cmath>
@@ -59,7 +61,7 @@ int main(int argc, char** argv) {
         "  assembled in parallel (--threads); the bytes do not depend on the thread count.\n"
         "  -v prints DOFs, harmonics and times.";
     spec.options = {
-        {"model", 0, "axi", "model: axi (axisymmetric harmonics); fe3d and modal are planned", "axi"},
+        {"model", 0, "axi", "model: axi (axisymmetric harmonics, section-mesh input) or fe3d (3-D solid, solid-mesh input from extrude3d); modal is planned", "axi"},
         {"harmonics", 0, "A:B|LIST", "harmonics h to build: a range A:B or a list 0,2,5 (0..200)", "0:10"},
         {"stiffening", 0, "NAME", "Omega^2 stiffening: prestress, paper or none", "prestress"},
         {"kinematics", 0, "NAME", "theta-derivative: exact or paper", "exact"},
@@ -78,7 +80,10 @@ int main(int argc, char** argv) {
         using Clock = std::chrono::steady_clock;
         const auto& a = ctx.args();
         const std::string model = a.choice("model", {"axi", "fe3d", "modal"});
-        if (model == "fe3d") throw ew::UsageError("not implemented yet: --model fe3d is planned (issue 3)");
+        if (model == "fe3d" && a.given("kinematics") && a.str("kinematics") == "paper")
+            throw ew::UsageError("--kinematics paper does not apply to --model fe3d (Cartesian components are exact)");
+        if (model == "fe3d" && a.given("harmonics"))
+            throw ew::UsageError("--harmonics does not apply to --model fe3d (it has no Fourier harmonics)");
         if (model == "modal")
             throw ew::UsageError("not implemented yet: --model modal is planned (it reduces --model fe3d)");
         const std::vector<int> harmonics = ew::models::parse_harmonics(a.str("harmonics"));
@@ -92,7 +97,34 @@ int main(int argc, char** argv) {
 
         const auto t0 = Clock::now();
         const ew::io::MatFile in = ctx.read_container();
-        ew::io::expect_kind(in, "section-mesh", ctx.input_name());
+        const std::string needs = model == "fe3d" ? "solid-mesh" : "section-mesh";
+        const std::string other = model == "fe3d" ? "section-mesh" : "solid-mesh";
+        if (in.has("kind") && std::holds_alternative<std::string>(in.get("kind")) && in.text("kind") == other)
+            throw ew::DataError("--model " + model + " needs a " + needs + (model == "fe3d" ? " (extrude3d)" : " (profile2mesh)") +
+                                "; got a " + other + " on " + ctx.input_name());
+        ew::io::expect_kind(in, needs, ctx.input_name());
+        if (model == "fe3d") {
+            const ew::mesh::SolidMesh solid = ew::mesh::get_solid_mesh(in);
+            const auto s1 = Clock::now();
+            ew::models::Fe3dMatrices m = ew::models::assemble_fe3d(solid, mat, stiffening, ctx.threads());
+            const long knz = m.K.nonZeros();
+            const double umax = m.u1.cwiseAbs().maxCoeff();
+            const auto s2 = Clock::now();
+            ew::io::MatFile out = ew::io::make_container(
+                "fe3d-matrices", "SI: m, kg, s, N, Pa; Cartesian nodal components, dof 3a+{0,1,2} = (u_x, u_y, u_z)",
+                ctx.provenance(), &in);
+            ew::models::put_fe3d_matrices(out, std::move(m));
+            auto ms = [](Clock::duration d) { return fmt(std::chrono::duration<double, std::milli>(d).count(), "%.1f"); };
+            ctx.detail(std::to_string(solid.num_nodes()) + " nodes, " + std::to_string(solid.num_elements()) + " " +
+                       ew::mesh::to_string(solid.type) + " elements, " + std::to_string(3 * solid.num_nodes()) +
+                       " DOF, K " + std::to_string(knz) + " nonzeros; stiffening " +
+                       ew::models::to_string(stiffening));
+            ctx.detail("read " + ms(s1 - t0) + " ms, assembled " + ms(s2 - s1) + " ms on " +
+                       std::to_string(ctx.threads()) + " thread(s); max prestress displacement " +
+                       fmt(umax, "%.4g") + " m per (rad/s)^2");
+            ctx.write_container(out);
+            return;
+        }
         const ew::mesh::SectionMesh mesh = ew::mesh::get_section_mesh(in);
         const auto t1 = Clock::now();
         const ew::models::AxiMatrices m =
