@@ -1,6 +1,7 @@
 #include "mesh/solid_mesh.hpp"
 
 #include "core/errors.hpp"
+#include "io/checked_read.hpp"
 #include "mesh/hex_geometry.hpp"
 
 #include <cmath>
@@ -81,19 +82,7 @@ SolidMesh get_solid_mesh(const io::MatFile& f, const std::string& p) {
     m.nodes = nodes;
     const int n = m.num_nodes(), npe = nodes_per_element(m.type);
 
-    io::IntArray el = f.ints(p + "elements");
-    if (el.cols != npe || el.rows < 1)
-        throw DataError(p + "elements: expected E x " + std::to_string(npe) + " for " + type + ", got " +
-                        std::to_string(el.rows) + "x" + std::to_string(el.cols));
-    m.elements.resize(el.rows, el.cols);
-    for (Eigen::Index j = 0; j < el.cols; ++j)
-        for (Eigen::Index i = 0; i < el.rows; ++i) {
-            auto v = el(i, j);
-            if (v < 1 || v > n)
-                throw DataError(p + "elements(" + std::to_string(i + 1) + "," + std::to_string(j + 1) + ") = " +
-                                std::to_string(v) + " is not a node number (1.." + std::to_string(n) + ")");
-            m.elements(i, j) = static_cast<int>(v - 1);
-        }
+    m.elements = io::connectivity(f, p + "elements", npe, n, type);
     for (int e = 0; e < m.num_elements(); ++e)
         if (!(hex_jacobian_det(m, e, 0.0, 0.0, 0.0) > 0))
             throw DataError(p + "elements: element " + std::to_string(e + 1) +

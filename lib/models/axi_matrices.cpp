@@ -1,6 +1,7 @@
 #include "models/axi_matrices.hpp"
 
 #include "core/errors.hpp"
+#include "io/checked_read.hpp"
 
 #include <cmath>
 #include <set>
@@ -12,25 +13,6 @@ Eigen::MatrixXd scalar(double v) { return Eigen::MatrixXd::Constant(1, 1, v); }
 
 std::string name_of(const char* base, int h) { return std::string(base) + "_" + std::to_string(h); }
 
-const io::SparseReal& square(const io::MatFile& f, const std::string& name, Eigen::Index n) {
-    const io::SparseReal& A = f.sparse(name);
-    if (A.rows() != n || A.cols() != n)
-        throw DataError(name + ": expected " + std::to_string(n) + "x" + std::to_string(n) + " (3 DOFs x " +
-                        std::to_string(n / 3) + " mesh nodes), got " + std::to_string(A.rows()) + "x" +
-                        std::to_string(A.cols()));
-    for (Eigen::Index k = 0; k < A.nonZeros(); ++k)
-        if (!std::isfinite(A.valuePtr()[k])) throw DataError(name + ": non-finite entry");
-    return A;
-}
-
-Eigen::VectorXd column(const io::MatFile& f, const std::string& name, Eigen::Index n) {
-    const Eigen::MatrixXd& v = f.dense(name);
-    if (v.rows() != n || v.cols() != 1)
-        throw DataError(name + ": expected " + std::to_string(n) + "x1, got " + std::to_string(v.rows()) + "x" +
-                        std::to_string(v.cols()));
-    if (!v.allFinite()) throw DataError(name + ": non-finite entry");
-    return v.col(0);
-}
 
 }  // namespace
 
@@ -97,12 +79,12 @@ AxiMatrices get_axi_matrices(const io::MatFile& file) {
           m.material.nu > -1 && m.material.nu < 0.5))
         throw DataError("E, nu, rho: not a valid isotropic material in the axi-matrices file");
     const Eigen::Index n = 3 * static_cast<Eigen::Index>(m.mesh.num_nodes());
-    m.M = square(file, "M", n);
-    m.SC = square(file, "SC", n);
-    m.Mj = square(file, "Mj", n);
-    m.B1 = square(file, "B1", n);
-    m.c = column(file, "c", n);
-    m.u1 = column(file, "u1", n);
+    m.M = io::square_matrix(file, "M", n);
+    m.SC = io::square_matrix(file, "SC", n);
+    m.Mj = io::square_matrix(file, "Mj", n);
+    m.B1 = io::square_matrix(file, "B1", n);
+    m.c = io::column_vector(file, "c", n);
+    m.u1 = io::column_vector(file, "u1", n);
     const io::IntArray hs = file.ints("harmonics");
     if (hs.data.empty() || (hs.cols != 1 && hs.rows != 1))
         throw DataError("harmonics: expected a non-empty column of harmonic numbers");
@@ -112,11 +94,11 @@ AxiMatrices get_axi_matrices(const io::MatFile& file) {
         if (!seen.insert(h).second) throw DataError("harmonics: " + std::to_string(h) + " listed twice");
         const int hi = static_cast<int>(h);
         HarmonicBlocks b;
-        b.K = square(file, name_of("K", hi), n);
-        b.Kg = square(file, name_of("Kg", hi), n);
-        b.B2 = square(file, name_of("B2", hi), n);
-        b.Gs = square(file, name_of("Gs", hi), n);
-        b.Ks = square(file, name_of("Ks", hi), n);
+        b.K = io::square_matrix(file, name_of("K", hi), n);
+        b.Kg = io::square_matrix(file, name_of("Kg", hi), n);
+        b.B2 = io::square_matrix(file, name_of("B2", hi), n);
+        b.Gs = io::square_matrix(file, name_of("Gs", hi), n);
+        b.Ks = io::square_matrix(file, name_of("Ks", hi), n);
         m.harmonic.emplace(hi, std::move(b));
     }
     return m;

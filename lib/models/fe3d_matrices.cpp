@@ -1,31 +1,13 @@
 #include "models/fe3d_matrices.hpp"
 
 #include "core/errors.hpp"
+#include "io/checked_read.hpp"
 
 #include <cmath>
 
 namespace ew::models {
 namespace {
 
-const io::SparseReal& square(const io::MatFile& f, const std::string& name, Eigen::Index n) {
-    const io::SparseReal& A = f.sparse(name);
-    if (A.rows() != n || A.cols() != n)
-        throw DataError(name + ": expected " + std::to_string(n) + "x" + std::to_string(n) + " (3 DOFs x " +
-                        std::to_string(n / 3) + " mesh nodes), got " + std::to_string(A.rows()) + "x" +
-                        std::to_string(A.cols()));
-    for (Eigen::Index k = 0; k < A.nonZeros(); ++k)
-        if (!std::isfinite(A.valuePtr()[k])) throw DataError(name + ": non-finite entry");
-    return A;
-}
-
-Eigen::VectorXd column(const io::MatFile& f, const std::string& name, Eigen::Index n) {
-    const Eigen::MatrixXd& v = f.dense(name);
-    if (v.rows() != n || v.cols() != 1)
-        throw DataError(name + ": expected " + std::to_string(n) + "x1, got " + std::to_string(v.rows()) + "x" +
-                        std::to_string(v.cols()));
-    if (!v.allFinite()) throw DataError(name + ": non-finite entry");
-    return v.col(0);
-}
 
 }  // namespace
 
@@ -74,15 +56,15 @@ Fe3dMatrices get_fe3d_matrices(const io::MatFile& file) {
           m.material.nu > -1 && m.material.nu < 0.5))
         throw DataError("E, nu, rho: not a valid isotropic material in the fe3d-matrices file");
     const Eigen::Index n = 3 * static_cast<Eigen::Index>(m.mesh.num_nodes());
-    m.M = square(file, "M", n);
-    m.K = square(file, "K", n);
-    m.G = square(file, "G", n);
-    m.B1 = square(file, "B1", n);
-    m.B2 = square(file, "B2", n);
-    m.Kg = square(file, "Kg", n);
-    m.Ks = square(file, "Ks", n);
-    m.c = column(file, "c", n);
-    m.u1 = column(file, "u1", n);
+    m.M = io::square_matrix(file, "M", n);
+    m.K = io::square_matrix(file, "K", n);
+    m.G = io::square_matrix(file, "G", n);
+    m.B1 = io::square_matrix(file, "B1", n);
+    m.B2 = io::square_matrix(file, "B2", n);
+    m.Kg = io::square_matrix(file, "Kg", n);
+    m.Ks = io::square_matrix(file, "Ks", n);
+    m.c = io::column_vector(file, "c", n);
+    m.u1 = io::column_vector(file, "u1", n);
     return m;
 }
 
