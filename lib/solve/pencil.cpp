@@ -2,6 +2,7 @@
 
 #include "core/errors.hpp"
 #include "solve/gyro_qep.hpp"
+#include "solve/sturm.hpp"
 
 #include <Eigen/OrderingMethods>
 
@@ -70,15 +71,7 @@ void PencilFactorization::factorize(const QuadraticPencil& pencil, double Omega,
     if (ldlt_.info() != Eigen::Success) throw NumericalError("LDL^T factorisation of P(omega) failed (singular)");
 }
 
-int PencilFactorization::negatives() const {
-    const Eigen::VectorXd& d = ldlt_.vectorD();
-    int neg = 0;
-    for (Eigen::Index i = 0; i < d.size(); ++i) {
-        if (d[i] == 0.0) throw NumericalError("zero pivot in the Sturm count: the shift is an eigenvalue");
-        if (d[i] < 0.0) ++neg;
-    }
-    return neg;
-}
+int PencilFactorization::negatives() const { return negative_pivots(ldlt_.vectorD()); }
 
 Eigen::VectorXd PencilFactorization::solve(const Eigen::VectorXd& b) const {
     const auto& p = pencil_->perm();

@@ -17,8 +17,9 @@ void SymmetricFactorization::factorize(const io::SparseReal& A) {
         throw NumericalError("LDL^T factorisation failed (the shifted matrix is singular)");
 }
 
-int SymmetricFactorization::negatives() const {
-    const Eigen::VectorXd& d = ldlt_.vectorD();
+int SymmetricFactorization::negatives() const { return negative_pivots(ldlt_.vectorD()); }
+
+int negative_pivots(const Eigen::VectorXd& d) {
     int neg = 0;
     for (Eigen::Index i = 0; i < d.size(); ++i) {
         if (d[i] == 0.0) throw NumericalError("zero pivot in the Sturm count: the shift is an eigenvalue");

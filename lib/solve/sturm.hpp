@@ -9,6 +9,10 @@
 
 namespace ew::solve {
 
+// Negative entries of the D of an LDL^T (Sylvester: the negative eigenvalues of the
+// factorised matrix). NumericalError on an exactly zero pivot: the count is meaningless.
+int negative_pivots(const Eigen::VectorXd& d);
+
 class SymmetricFactorization {
 public:
     // LDL^T with fill-reducing AMD ordering and no pivoting (as in FE Sturm checks).
