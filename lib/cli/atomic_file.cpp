@@ -5,6 +5,7 @@
 #include <csignal>
 #include <cstring>
 #include <fcntl.h>
+#include <fstream>
 #include <sys/stat.h>
 #include <stdexcept>
 #include <unistd.h>
@@ -40,30 +41,15 @@ bool is_special_file(const std::string& path) {
     return stat(path.c_str(), &st) == 0 && !S_ISREG(st.st_mode);
 }
 
-void write_in_place(const std::string& path, const std::string& bytes) {
-    int fd = ::open(path.c_str(), O_WRONLY);
-    if (fd < 0) throw std::runtime_error("cannot write " + path + ": " + reason());
-    const char* p = bytes.data();
-    size_t left = bytes.size();
-    while (left > 0) {
-        ssize_t n = ::write(fd, p, left);
-        if (n < 0 && errno == EINTR) continue;
-        if (n < 0) {
-            std::string why = reason();
-            close(fd);
-            throw std::runtime_error("cannot write " + path + ": " + why);
-        }
-        p += n;
-        left -= static_cast<size_t>(n);
-    }
-    close(fd);
-}
-
 }  // namespace
 
-void write_file_atomically(const std::string& path, const std::string& bytes) {
+void write_file_atomically(const std::string& path, const std::function<void(std::ostream&)>& writer) {
     if (is_special_file(path)) {
-        write_in_place(path, bytes);
+        std::ofstream out(path, std::ios::binary);
+        if (!out) throw std::runtime_error("cannot write " + path + ": " + reason());
+        writer(out);
+        out.flush();
+        if (!out) throw std::runtime_error("cannot write " + path + ": " + reason());
         return;
     }
     install_handlers_once();
@@ -72,37 +58,37 @@ void write_file_atomically(const std::string& path, const std::string& bytes) {
     std::strcpy(g_temp_path, tmpl.c_str());
     int fd = mkstemp(g_temp_path);
     if (fd < 0) throw std::runtime_error("cannot write " + path + ": " + reason());
+    close(fd);
     g_temp_active = true;
-    auto fail = [&](const std::string& what) {
-        std::string why = reason();
-        close(fd);
+    auto discard = [] {
         unlink(g_temp_path);
         g_temp_active = false;
-        throw std::runtime_error("cannot " + what + " " + path + ": " + why);
     };
-    const char* p = bytes.data();
-    size_t left = bytes.size();
-    while (left > 0) {
-        ssize_t n = ::write(fd, p, left);
-        if (n < 0) {
-            if (errno == EINTR) continue;
-            fail("write");
-        }
-        p += n;
-        left -= static_cast<size_t>(n);
+    try {
+        // Streamed: a large container is never held in memory twice.
+        std::ofstream out(g_temp_path, std::ios::binary | std::ios::trunc);
+        if (!out) throw std::runtime_error("cannot write " + path + ": " + reason());
+        writer(out);
+        out.close();
+        if (out.fail()) throw std::runtime_error("cannot write " + path + ": " + reason());
+    } catch (...) {
+        discard();
+        throw;
     }
     // Same permissions a plain open() would give (mkstemp makes it 0600).
     mode_t mask = umask(0);
     umask(mask);
-    fchmod(fd, 0666 & ~mask);
-    if (close(fd) != 0) fail("close");
+    chmod(g_temp_path, 0666 & ~mask);
     if (rename(g_temp_path, path.c_str()) != 0) {
         std::string why = reason();
-        unlink(g_temp_path);
-        g_temp_active = false;
+        discard();
         throw std::runtime_error("cannot write " + path + ": " + why);
     }
     g_temp_active = false;
+}
+
+void write_file_atomically(const std::string& path, const std::string& bytes) {
+    write_file_atomically(path, [&](std::ostream& out) { out.write(bytes.data(), static_cast<std::streamsize>(bytes.size())); });
 }
 
 }  // namespace ew::cli

@@ -274,9 +274,17 @@ void Context::write_bytes(const std::string& bytes, bool binary) {
 }
 
 void Context::write_container(const io::MatFile& file) {
-    std::ostringstream s(std::ios::binary);
-    io::write_mat(s, file);
-    write_bytes(s.str(), true);
+    std::string f = args_.str("output");
+    if (!f.empty() && f != "-") {
+        write_file_atomically(f, [&](std::ostream& out) { io::write_mat(out, file); });
+        return;
+    }
+    if (isatty(STDOUT_FILENO))
+        throw UsageError("refusing to write a binary container to a terminal; redirect stdout or give -o FILE");
+    io::write_mat(std::cout, file);
+    std::cout.flush();
+    if (!std::cout && errno == EPIPE) std::_Exit(141);  // see write_bytes
+    if (!std::cout) throw std::runtime_error("cannot write to stdout");
 }
 
 void Context::write_text(const std::string& text) { write_bytes(text, false); }
