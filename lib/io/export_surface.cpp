@@ -1,5 +1,7 @@
 #include "io/export_surface.hpp"
 
+#include "io/file_extension.hpp"
+
 #include "core/errors.hpp"
 
 #include <algorithm>
@@ -33,14 +35,6 @@ struct FaceRef {
     }
 };
 
-std::string lower_extension(const std::string& path) {
-    const auto slash = path.find_last_of('/');
-    const auto dot = path.find_last_of('.');
-    if (dot == std::string::npos || (slash != std::string::npos && dot < slash)) return "";
-    std::string e = path.substr(dot);
-    for (auto& c : e) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
-    return e;
-}
 
 const char* assimp_format(const std::string& ext) {
     if (ext == ".stl") return "stlb";

@@ -1,5 +1,7 @@
 #include "io/mesh_export.hpp"
 
+#include "io/file_extension.hpp"
+
 #include "cli/atomic_file.hpp"
 #include "core/errors.hpp"
 #include "io/export_gmsh.hpp"
@@ -16,18 +18,6 @@
 #include <unistd.h>
 
 namespace ew::io {
-namespace {
-
-std::string lower_extension(const std::string& path) {
-    const auto slash = path.find_last_of('/');
-    const auto dot = path.find_last_of('.');
-    if (dot == std::string::npos || (slash != std::string::npos && dot < slash)) return "";
-    std::string e = path.substr(dot);
-    for (auto& c : e) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
-    return e;
-}
-
-}  // namespace
 
 const std::vector<std::string>& mesh_export_extensions() {
     static const std::vector<std::string> all = [] {
