@@ -36,6 +36,14 @@ find_library(CHOLMOD_LIBRARY cholmod REQUIRED)
 find_path(CHOLMOD_INCLUDE_DIR cholmod.h PATH_SUFFIXES suitesparse REQUIRED)
 target_include_directories(eulerwheel PUBLIC ${CHOLMOD_INCLUDE_DIR})
 target_link_libraries(eulerwheel PUBLIC ${CHOLMOD_LIBRARY})
+# MUMPS (sequential) for the inertia (Sturm counts) of the 3-D model's indefinite matrices.
+find_library(DMUMPS_LIBRARY dmumps_seq REQUIRED)
+find_library(MUMPS_COMMON_LIBRARY mumps_common_seq REQUIRED)
+find_library(MUMPS_MPISEQ_LIBRARY mpiseq_seq REQUIRED)
+find_path(MUMPS_INCLUDE_DIR dmumps_c.h REQUIRED)
+find_path(MUMPS_MPISEQ_INCLUDE_DIR mpi.h PATHS /usr/include/mumps_seq NO_DEFAULT_PATH REQUIRED)
+target_include_directories(eulerwheel PRIVATE ${MUMPS_INCLUDE_DIR} ${MUMPS_MPISEQ_INCLUDE_DIR})
+target_link_libraries(eulerwheel PUBLIC ${DMUMPS_LIBRARY} ${MUMPS_COMMON_LIBRARY} ${MUMPS_MPISEQ_LIBRARY})
 target_compile_options(eulerwheel PRIVATE -Wall -Wextra)
 target_compile_definitions(eulerwheel PRIVATE
   EW_SOURCE_SHARE_DIR="${CMAKE_SOURCE_DIR}/share/eulerwheel"

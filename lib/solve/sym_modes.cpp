@@ -2,6 +2,8 @@
 
 #include "core/errors.hpp"
 #include "solve/canonical_basis.hpp"
+#include "solve/sparse_cholesky.hpp"
+#include "solve/sparse_inertia.hpp"
 #include "solve/sturm.hpp"
 
 #include <Eigen/SparseCholesky>
@@ -14,32 +16,68 @@
 namespace ew::solve {
 namespace {
 
+// Below this size the per-harmonic matrices of Model 3 are factorised by Eigen's
+// simplicial methods (no BLAS call overhead, 11 harmonics in 26 ms); above it (Model 1)
+// by CHOLMOD's supernodal Cholesky and MUMPS' LDL^T (solve/sparse_cholesky.hpp,
+// solve/sparse_inertia.hpp), whose BLAS-3 kernels are 30x faster there.
+constexpr Eigen::Index kLargeModel = 20000;
+
 // y = (K - sigma M)^{-1} x, the operator Spectra iterates with. K - sigma M is SPD for
 // sigma < 0 (K >= 0), so a sparse Cholesky is enough.
 class ShiftInvertOp {
 public:
     using Scalar = double;
-    ShiftInvertOp(const io::SparseReal& K, const io::SparseReal& M) : K_(K), M_(M) {}
+    ShiftInvertOp(const io::SparseReal& K, const io::SparseReal& M) : K_(K), M_(M), large_(K.rows() > kLargeModel) {}
     Eigen::Index rows() const { return K_.rows(); }
     Eigen::Index cols() const { return K_.cols(); }
     void set_shift(double sigma) {
+        if (factorised_ && sigma == sigma_) return;  // Spectra sets it again on every restart of the driver
         io::SparseReal A = K_ - sigma * M_;
-        llt_.compute(A);
-        if (llt_.info() != Eigen::Success)
+        bool ok = true;
+        if (large_) {
+            try {
+                big_.factorize(A);
+            } catch (const NumericalError&) {
+                ok = false;
+            }
+        } else {
+            llt_.compute(A);
+            ok = llt_.info() == Eigen::Success;
+        }
+        if (!ok)
             throw NumericalError("K - sigma M is not positive definite at sigma = " + std::to_string(sigma) +
                                  ": the stiffness has negative eigenvalues (unstable or inconsistent model)");
+        factorised_ = true;
+        sigma_ = sigma;
     }
     void perform_op(const double* x, double* y) const {
         Eigen::Map<const Eigen::VectorXd> xv(x, rows());
         Eigen::Map<Eigen::VectorXd> yv(y, rows());
-        yv = llt_.solve(xv);
+        if (large_)
+            yv = big_.solve(xv);
+        else
+            yv = llt_.solve(xv);
     }
 
 private:
     const io::SparseReal& K_;
     const io::SparseReal& M_;
+    bool large_;
+    bool factorised_ = false;
+    double sigma_ = 0;
     Eigen::SimplicialLLT<io::SparseReal, Eigen::Lower, Eigen::AMDOrdering<int>> llt_;
+    SparseCholesky big_;
 };
+
+int negatives_below(const io::SparseReal& K, const io::SparseReal& M, double lambda_max) {
+    io::SparseReal Kmax = K - lambda_max * M;
+    if (K.rows() > kLargeModel) {
+        SparseInertia inertia;
+        return inertia.negatives(Kmax);
+    }
+    InertiaCounter inertia;
+    return inertia.negatives(Kmax);
+}
 
 class MassOp {
 public:
@@ -76,18 +114,21 @@ void normalise_sign(Eigen::Ref<Eigen::VectorXd> x) {
 SymModes lowest_modes(const io::SparseReal& K, const io::SparseReal& M, double lambda_max) {
     const Eigen::Index n = K.rows();
     SymModes out;
-    InertiaCounter inertia;
-    io::SparseReal Kmax = K - lambda_max * M;
-    out.sturm_count = inertia.negatives(Kmax);
+    // A shift well below the rigid modes but not so far that convergence suffers.
+    const double sigma = -1e-2 * lambda_max;
+    ShiftInvertOp op(K, M);
+    // The count (an LDL^T of K - lambda_max M) first: it also checks the input. The
+    // large-model factorisations are never run side by side: Debian's serial OpenBLAS,
+    // which both call, is not safe to call from two threads at once (measured: the second
+    // factorisation fails at random).
+    out.sturm_count = negatives_below(K, M, lambda_max);
+    op.set_shift(sigma);
     const int want = out.sturm_count;
     if (want == 0) {
         out.lambda.resize(0);
         out.X.resize(n, 0);
         return out;
     }
-    // A shift well below the rigid modes but not so far that convergence suffers.
-    const double sigma = -1e-2 * lambda_max;
-    ShiftInvertOp op(K, M);
     MassOp bop(M);
     Eigen::Index nev = want, got = 0;
     for (int attempt = 0; attempt < 4; ++attempt) {

@@ -79,7 +79,7 @@ modes --fmax 3000 --tsv --threads 2 < axi.mat > t2.tsv 2> /dev/null
 same_bytes t1.tsv t2.tsv "modes --tsv, --threads 1 vs 2"
 
 # ---- bad input -------------------------------------------------------------------------
-bad_container_inputs modes axi-matrices mesh.mat axi.mat --fmax 3000
+bad_container_inputs modes "axi-matrices or fe3d-matrices container" mesh.mat axi.mat --fmax 3000
 expect_exit 2 "^modes: error: --fmax: -5 is out of range" -- modes --fmax -5 -o out.mat < axi.mat
 no_file out.mat
 expect_exit 2 "^modes: error: --fmax: expected a number, got 'abc'" -- modes --fmax abc -o out.mat < axi.mat
@@ -89,6 +89,6 @@ no_file out.mat
 expect_exit 2 "^modes: error: option --fmax needs a value" -- modes --fmax < axi.mat
 expect_exit 2 "^modes: error: option --tsv takes no value" -- modes --tsv=yes < axi.mat
 # A modes file is not matrices.
-expect_exit 3 "^modes: error: expected an? axi-matrices in m.mat, got kind 'modes'" -- modes -i m.mat
+expect_exit 3 "^modes: error: expected an axi-matrices or fe3d-matrices container in m.mat, got kind 'modes'" -- modes -i m.mat
 
 finish

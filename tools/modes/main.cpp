@@ -1,8 +1,10 @@
 // modes: non-rotating natural frequencies and mode shapes, labelled.
 #include "analysis/axi_modes.hpp"
+#include "analysis/solid_modes.hpp"
 #include "cli/tool.hpp"
 #include "io/container.hpp"
 #include "models/axi_matrices.hpp"
+#include "models/fe3d_matrices.hpp"
 
 using namespace ew;
 
@@ -12,12 +14,17 @@ int main(int argc, char** argv) {
     spec.purpose = "natural frequencies and mode shapes of the wheel at rest, labelled h / nc / family";
     spec.synopsis = "modes [-i MATRICES] [--fmax HZ] [--tsv] [-o FILE]";
     spec.description =
-        "  Reads the matrices of `assemble` and solves K x = omega^2 M x for every harmonic h by\n"
-        "  shift-invert Lanczos (Spectra) below --fmax; a Sturm count of K - omega_max^2 M proves\n"
-        "  that no mode is missed. Each mode is labelled with its nodal diameters h, nodal circles\n"
-        "  nc and family (axial, radial, circumferential, rigid). Modes with h >= 1 are double (the\n"
-        "  two travelling waves +-h, or cos/sin standing waves): multiplicity 2.\n"
-        "  Output: a 'modes' container, or with --tsv the columns mode freq_hz h nc family multiplicity.";
+        "  Reads the matrices of `assemble` (axi or fe3d) and solves K x = omega^2 M x below --fmax\n"
+        "  by shift-invert Lanczos (Spectra); a Sturm count of K - omega_max^2 M (the negative\n"
+        "  pivots of its LDL^T) proves that no mode is missed. Each mode is labelled with its nodal\n"
+        "  diameters h, nodal circles nc and family (axial, radial, circumferential, rigid).\n"
+        "  axi: every harmonic h; modes with h >= 1 are double (the two travelling waves +-h, or\n"
+        "  cos/sin standing waves): one row, multiplicity 2.\n"
+        "  fe3d: one row per 3-D mode; h is the dominant circumferential harmonic of the shape,\n"
+        "  the two modes of a degenerate pair have multiplicity 2 and name each other in 'pair';\n"
+        "  h_fraction is the share of the kinetic energy in harmonic h (1 for a perfect wheel).\n"
+        "  Output: a 'modes' container, or with --tsv the columns mode freq_hz h nc family multiplicity\n"
+        "  (fe3d: then pair h_fraction).";
     spec.options = {
         {"fmax", 0, "HZ", "highest frequency of interest", "5000"},
         {"tsv", 0, "", "print a table instead of the container", ""},
@@ -25,11 +32,27 @@ int main(int argc, char** argv) {
     spec.examples = {
         {"profile2mesh | assemble --harmonics 0:10 | modes --tsv", "the built-in wheel's modes below 5 kHz"},
         {"profile2mesh | assemble --harmonics 2:3 | modes --fmax 3000 -o wheel.modes.mat", "a few harmonics, to a file"},
+        {"profile2mesh --size 40 | extrude3d --sectors 24 | assemble --model fe3d | modes --fmax 3000 --tsv",
+         "the 3-D model (coarse, for a quick look)"},
     };
     return cli::run(argc, argv, spec, [&](cli::Context& ctx) {
         double fmax = ctx.args().real("fmax", 1.0, 1e6);
         io::MatFile in = ctx.read_container();
-        io::expect_kind(in, "axi-matrices", ctx.input_name());
+        if (io::expect_kind_of(in, {"axi-matrices", "fe3d-matrices"}, ctx.input_name()) == "fe3d-matrices") {
+            models::Fe3dMatrices m = models::get_fe3d_matrices(in);
+            io::MatFile out = io::make_container("modes", "SI: Hz, m; X Cartesian (see fe3d-matrices)", ctx.provenance(), &in);
+            in = io::MatFile();  // the matrices are in m now: keep one copy at 3-D size
+            analysis::SolidModes modes = analysis::solid_modes(m, fmax, ctx.threads());
+            ctx.detail(std::to_string(modes.modes.size()) + " modes below " + ctx.args().str("fmax") +
+                       " Hz (Sturm count " + std::to_string(modes.sturm_count) + ")");
+            if (ctx.args().flag("tsv")) {
+                ctx.write_text(analysis::solid_modes_tsv(modes));
+                return;
+            }
+            analysis::put_solid_modes(out, modes, m);
+            ctx.write_container(out);
+            return;
+        }
         models::AxiMatrices m = models::get_axi_matrices(in);
         analysis::AxiModes modes = analysis::axi_modes(m, fmax, ctx.threads());
         ctx.detail(std::to_string(modes.modes.size()) + " modes below " + ctx.args().str("fmax") + " Hz");

@@ -1,0 +1,90 @@
+#include "analysis/solid_modes.hpp"
+
+#include "analysis/axi_modes.hpp"
+#include "core/parallel.hpp"
+#include "core/units.hpp"
+#include "mesh/solid_mesh.hpp"
+#include "solve/sym_modes.hpp"
+
+#include <cmath>
+#include <cstdio>
+#include <sstream>
+
+namespace ew::analysis {
+
+SolidModes solid_modes(const models::Fe3dMatrices& m, double fmax_hz, int threads) {
+    const double wmax = units::hz_to_rad(fmax_hz);
+    solve::SymModes sm = solve::lowest_modes(m.K, m.M, wmax * wmax);
+    SolidModes out;
+    out.fmax_hz = fmax_hz;
+    out.sturm_count = sm.sturm_count;
+    out.X = std::move(sm.X);
+    const int k = static_cast<int>(sm.lambda.size());
+    out.modes.resize(k);
+    SolidModeLabeller labeller(m.mesh);
+    const Eigen::VectorXd none;
+    parallel_for(k, threads, [&](int i, int) {
+        SolidMode& md = out.modes[i];
+        md.column = i;
+        md.freq_hz = units::rad_to_hz(std::sqrt(std::max(0.0, sm.lambda[i])));
+        md.label = labeller.label(out.X.col(i), none, md.freq_hz, kRigidHz);
+    });
+    // Pairs: neighbours in frequency with the same |h| >= 1 (rigid modes excluded: their
+    // frequencies are round-off).
+    for (int i = 0; i + 1 < k; ++i) {
+        SolidMode &a = out.modes[i], &b = out.modes[i + 1];
+        if (a.pair >= 0 || a.label.label.family == Family::Rigid || a.label.h == 0) continue;
+        if (std::abs(a.label.h) != std::abs(b.label.h)) continue;
+        if (std::abs(a.freq_hz - b.freq_hz) > kPairRelTol * std::max(a.freq_hz, b.freq_hz)) continue;
+        a.pair = i + 1;
+        b.pair = i;
+    }
+    return out;
+}
+
+void put_solid_modes(io::MatFile& f, const SolidModes& modes, const models::Fe3dMatrices& m) {
+    const Eigen::Index k = static_cast<Eigen::Index>(modes.modes.size());
+    std::vector<std::int64_t> h, nc, fam, mult, pair;
+    Eigen::MatrixXd freq(k, 1), purity(k, 1);
+    for (Eigen::Index i = 0; i < k; ++i) {
+        const SolidMode& md = modes.modes[i];
+        h.push_back(md.label.h);
+        nc.push_back(md.label.label.nc);
+        fam.push_back(static_cast<int>(md.label.label.family));
+        mult.push_back(md.pair >= 0 ? 2 : 1);
+        pair.push_back(md.pair + 1);
+        freq(i, 0) = md.freq_hz;
+        purity(i, 0) = md.label.h_fraction;
+    }
+    f.set("model", std::string("fe3d"));
+    f.set("fmax_hz", io::scalar_value(modes.fmax_hz));
+    f.set("sturm_count", io::IntArray::column({modes.sturm_count}));
+    f.set("h", io::IntArray::column(h));
+    f.set("freq_hz", freq);
+    f.set("nc", io::IntArray::column(nc));
+    f.set("family", io::IntArray::column(fam));
+    f.set("family_names", std::string("rigid,axial,radial,circumferential"));
+    f.set("multiplicity", io::IntArray::column(mult));
+    f.set("pair", io::IntArray::column(pair));
+    f.set("h_fraction", purity);
+    f.set("X", modes.X);
+    f.set("M", m.M);
+    mesh::put_solid_mesh(f, m.mesh, "mesh_");
+}
+
+std::string solid_modes_tsv(const SolidModes& modes) {
+    std::ostringstream s;
+    s << "mode\tfreq_hz\th\tnc\tfamily\tmultiplicity\tpair\th_fraction\n";
+    char f[64], p[64];
+    int i = 1;
+    for (const auto& md : modes.modes) {
+        std::snprintf(f, sizeof f, "%.6f", md.freq_hz);
+        std::snprintf(p, sizeof p, "%.4f", md.label.h_fraction);
+        s << i++ << '\t' << f << '\t' << md.label.h << '\t' << md.label.label.nc << '\t'
+          << to_string(md.label.label.family) << '\t' << (md.pair >= 0 ? 2 : 1) << '\t' << md.pair + 1 << '\t' << p
+          << '\n';
+    }
+    return s.str();
+}
+
+}  // namespace ew::analysis

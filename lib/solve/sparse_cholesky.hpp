@@ -1,0 +1,33 @@
+// Sparse Cholesky of large symmetric positive definite matrices (the shift-invert solves
+// of the 3-D model): CHOLMOD's supernodal factorisation, which runs on BLAS-3 kernels. With
+// a serial optimised BLAS (Debian libopenblas0-serial, installed by scripts/install-deps)
+// it factorises the paper-size K - sigma M (136,620 DOF) in 5.6 s, against 28 s with the
+// reference BLAS and 162 s for Eigen's SimplicialLLT (bench/RESULTS-fe3d.md). Serial BLAS
+// keeps results the same bytes whatever the thread count.
+#pragma once
+#include "io/matfile.hpp"
+
+#include <Eigen/Dense>
+#include <memory>
+
+namespace ew::solve {
+
+class SparseCholesky {
+public:
+    SparseCholesky();
+    ~SparseCholesky();
+    SparseCholesky(const SparseCholesky&) = delete;
+    SparseCholesky& operator=(const SparseCholesky&) = delete;
+
+    // A = L L^T (lower triangle read). NumericalError if A is not positive definite.
+    void factorize(const io::SparseReal& A);
+    Eigen::VectorXd solve(const Eigen::VectorXd& b) const;
+    void solve_in_place(Eigen::Ref<Eigen::MatrixXd> B) const;  // each column
+    Eigen::Index rows() const;
+
+private:
+    struct Impl;
+    std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace ew::solve

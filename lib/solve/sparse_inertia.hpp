@@ -1,0 +1,37 @@
+// Sylvester inertia of large sparse symmetric indefinite matrices (the Sturm check of the
+// 3-D model: how many eigenvalues of K x = lambda M x lie below a bound, from the
+// negative pivots of an LDL^T of K - lambda M).
+//
+// MUMPS (sequential, Debian libmumps-seq) is used because CHOLMOD's fast (supernodal,
+// BLAS-3) factorisation is Cholesky only, and its simplicial LDL^T, like Eigen's, is too
+// slow at 3-D sizes: at 136,620 DOF, Eigen SimplicialLDLT takes over 160 s where MUMPS'
+// multifrontal LDL^T with 2x2 pivoting takes 6.5 s (bench/RESULTS-fe3d.md).
+#pragma once
+#include "io/matfile.hpp"
+
+#include <memory>
+
+namespace ew::solve {
+
+class SparseInertia {
+public:
+    SparseInertia();
+    ~SparseInertia();
+    SparseInertia(const SparseInertia&) = delete;
+    SparseInertia& operator=(const SparseInertia&) = delete;
+
+    // Number of negative eigenvalues of the symmetric A (its lower triangle is read). The
+    // ordering is computed once and reused while the sparsity pattern stays the same.
+    // NumericalError if A is singular to working precision (a zero eigenvalue: the count
+    // would not say on which side it lies) or if the factorisation fails.
+    int negatives(const io::SparseReal& A);
+
+    // Memory the last factorisation needed [bytes] (MUMPS' own estimate after analysis).
+    double factor_bytes() const;
+
+private:
+    struct Impl;
+    std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace ew::solve
