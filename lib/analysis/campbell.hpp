@@ -40,7 +40,8 @@ struct CampbellRoot {
     int direction = kStanding;
     ModeLabel label;
     double error_hz = 0;
-    Eigen::VectorXd x;
+    Eigen::VectorXd x;   // Model 3: real form. Model 1: real part of the complex shape
+    Eigen::VectorXd xi;  // Model 1: imaginary part (empty for Model 3)
     double freq_hz() const;
 };
 
@@ -55,6 +56,10 @@ struct CampbellResult {
 CampbellResult campbell_axi(const models::AxiMatrices& m, const CampbellSpec& spec);
 
 void put_campbell(io::MatFile& f, const CampbellResult& r, const models::AxiMatrices& m);
+// The model-independent part of the container (frame, speeds, root_* columns), and the
+// mode shapes as columns (n x 0 if some root has none): for the models' put_* functions.
+void put_campbell_roots(io::MatFile& f, const CampbellResult& r);
+Eigen::MatrixXd campbell_vectors(const CampbellResult& r, Eigen::Index n, bool imaginary);
 CampbellResult get_campbell(const io::MatFile& f);  // vectors included; DataError on inconsistency
 
 // speed_kmh omega_rad_s h direction freq_hz growth_1_s nc family error_hz

@@ -28,12 +28,10 @@ std::string fmt(const char* f, double v) {
 
 }  // namespace
 
-void put_campbell(io::MatFile& f, const CampbellResult& r, const models::AxiMatrices& m) {
-    const Eigen::Index n = m.M.rows(), R = static_cast<Eigen::Index>(r.roots.size());
+void put_campbell_roots(io::MatFile& f, const CampbellResult& r) {
+    const Eigen::Index R = static_cast<Eigen::Index>(r.roots.size());
     std::vector<std::int64_t> sp, h, dir, nc, fam;
     std::vector<double> om, gr, err;
-    Eigen::MatrixXd X(n, R);
-    bool vectors = true;
     for (Eigen::Index k = 0; k < R; ++k) {
         const CampbellRoot& c = r.roots[k];
         sp.push_back(c.speed + 1);
@@ -44,15 +42,9 @@ void put_campbell(io::MatFile& f, const CampbellResult& r, const models::AxiMatr
         om.push_back(c.omega.real());
         gr.push_back(c.omega.imag());
         err.push_back(c.error_hz);
-        if (c.x.size() == n) X.col(k) = c.x;
-        else vectors = false;
     }
-    f.set("model", std::string("axi"));
     f.set("frame", std::string(r.frame == Frame::Fixed ? "fixed" : "rotating"));
-    f.set("stiffening", std::string(models::to_string(m.stiffening)));
-    f.set("kinematics", std::string(models::to_string(m.kinematics)));
     f.set("fmax_hz", io::scalar_value(r.fmax_hz));
-    f.set("R0", io::scalar_value(m.mesh.R0));
     f.set("speed_kmh", column(r.speed_kmh));
     f.set("Omega", column(r.Omega));
     f.set("root_speed", io::IntArray::column(sp));
@@ -66,13 +58,36 @@ void put_campbell(io::MatFile& f, const CampbellResult& r, const models::AxiMatr
     f.set("root_error_hz", column(err));
     f.set("certified_points", io::scalar_value(r.certified_points));
     f.set("points", io::scalar_value(r.points));
-    if (vectors) f.set("X", X);
+}
+
+Eigen::MatrixXd campbell_vectors(const CampbellResult& r, Eigen::Index n, bool imaginary) {
+    const Eigen::Index R = static_cast<Eigen::Index>(r.roots.size());
+    Eigen::MatrixXd X(n, R);
+    for (Eigen::Index k = 0; k < R; ++k) {
+        const Eigen::VectorXd& x = imaginary ? r.roots[k].xi : r.roots[k].x;
+        if (x.size() != n) return Eigen::MatrixXd(n, 0);
+        X.col(k) = x;
+    }
+    return X;
+}
+
+void put_campbell(io::MatFile& f, const CampbellResult& r, const models::AxiMatrices& m) {
+    f.set("model", std::string("axi"));
+    put_campbell_roots(f, r);
+    f.set("stiffening", std::string(models::to_string(m.stiffening)));
+    f.set("kinematics", std::string(models::to_string(m.kinematics)));
+    f.set("R0", io::scalar_value(m.mesh.R0));
+    Eigen::MatrixXd X = campbell_vectors(r, m.M.rows(), false);
+    if (X.cols() == static_cast<Eigen::Index>(r.roots.size()) && X.cols() > 0) f.set("X", X);
     f.set("M", m.M);
     mesh::put_section_mesh(f, m.mesh, "mesh_");
 }
 
 CampbellResult get_campbell(const io::MatFile& f) {
     CampbellResult r;
+    if (f.has("model") && f.text("model") != "axi")
+        throw DataError("campbell container of model '" + f.text("model") +
+                        "': only axi Campbell diagrams can be read back so far (3-D mode tracking is not implemented)");
     std::string frame = f.text("frame");
     if (frame != "fixed" && frame != "rotating") throw DataError("campbell: unknown frame '" + frame + "'");
     r.frame = frame == "fixed" ? Frame::Fixed : Frame::Rotating;

@@ -1,6 +1,7 @@
 #include "solve/sparse_inertia.hpp"
 
 #include "core/errors.hpp"
+#include "solve/blas_guard.hpp"
 
 #include <algorithm>
 #include <dmumps_c.h>
@@ -25,6 +26,7 @@ struct SparseInertia::Impl {
     bool analysed = false;
 
     Impl() {
+        std::lock_guard<std::mutex> lock(blas_mutex());
         id.comm_fortran = kUseCommWorld;
         id.par = 1;
         id.sym = 2;  // symmetric, possibly indefinite: LDL^T with 1x1 and 2x2 pivots
@@ -40,6 +42,7 @@ struct SparseInertia::Impl {
         icntl(id, 24) = 1;  // detect null pivots, so that a singular A is reported, not miscounted
     }
     ~Impl() {
+        std::lock_guard<std::mutex> lock(blas_mutex());
         id.job = -2;
         dmumps_c(&id);
     }
@@ -94,6 +97,7 @@ int SparseInertia::negatives(const io::SparseReal& A) {
     if (A.rows() != A.cols()) throw NumericalError("inertia of a non-square matrix");
     if (A.rows() == 0) return 0;
     bool changed = impl_->load(A);
+    std::lock_guard<std::mutex> lock(blas_mutex());
     impl_->run(changed ? 4 : 2);
     impl_->analysed = true;
     if (infog(impl_->id, 28) > 0)

@@ -1,5 +1,6 @@
 // campbell: frequencies of the rotating wheel over a range of speeds.
 #include "analysis/campbell.hpp"
+#include "analysis/solid_campbell.hpp"
 #include "cli/ranges.hpp"
 #include "cli/tool.hpp"
 #include "core/errors.hpp"
@@ -8,6 +9,7 @@
 #include "models/axi_matrices.hpp"
 
 #include <chrono>
+#include <optional>
 #include <cstdio>
 
 using namespace ew;
@@ -26,7 +28,13 @@ int main(int argc, char** argv) {
         "  residual gives error_hz (refined by Newton iteration if above 1e-7 relative) and a Sturm count of\n"
         "  P(+-omega_max) proves no root was missed (otherwise the unreduced Arnoldi solver takes over).\n"
         "  --frame rotating gives the frequencies seen on the wheel (Lagrangian model, same matrices).\n"
-        "  --table prints the layout of the paper's Table 1 at the single speed given with --speed.";
+        "  --table prints the layout of the paper's Table 1 at the single speed given with --speed.\n"
+        "  fe3d matrices (the 3-D model): the whole model at each speed, fixed frame; the basis is\n"
+        "  built once (modes up to --basis-factor x fmax, default 2, plus augmentation vectors), each\n"
+        "  root is checked in the full model (roots above 1e-6 relative get residual-correction\n"
+        "  vectors and are solved again), and the inertia of P(omega_max) (an LDL^T twice the model's\n"
+        "  size, about a minute at the paper's size) certifies each speed unless --no-sturm.\n"
+        "  Give the speeds explicitly for fe3d.";
     spec.options = {
         {"speed", 0, "A:B:STEP", "vehicle speeds [km/h]", "0:300:5"},
         {"omega", 0, "A:B:STEP", "wheel angular speeds [rad/s] instead of --speed", ""},
@@ -35,7 +43,8 @@ int main(int argc, char** argv) {
         {"frame", 0, "fixed|rotating", "frame of the frequencies", "fixed"},
         {"tsv", 0, "", "print the table of roots instead of the container", ""},
         {"table", 0, "", "print the paper's Table 1 layout at --speed V", ""},
-        {"basis-factor", 0, "X", "reduced basis: modes up to X * fmax", "3"},
+        {"basis-factor", 0, "X", "reduced basis: modes up to X * fmax", "3 (axi), 2 (fe3d)"},
+        {"no-sturm", 0, "", "fe3d: skip the inertia certification of each speed", ""},
         {"full", 0, "", "unreduced Arnoldi at every point (reference; slow)", ""},
         {"no-vectors", 0, "", "leave the mode shapes out of the container", ""},
     };
@@ -44,6 +53,8 @@ int main(int argc, char** argv) {
         {"profile2mesh | assemble | campbell --table --speed 300", "the paper's Table 1 at 300 km/h"},
         {"profile2mesh | assemble --harmonics 2 | campbell --omega 0:200:100 --frame rotating --tsv",
          "rotating-frame frequencies of the 2-diameter modes"},
+        {"profile2mesh --size 40 | extrude3d --sectors 24 | assemble --model fe3d | campbell --speed 300 --fmax 2000 --tsv",
+         "the 3-D model at 300 km/h (coarse, for a quick look)"},
     };
     return cli::run(argc, argv, spec, [&](cli::Context& ctx) {
         const auto& a = ctx.args();
@@ -52,7 +63,6 @@ int main(int argc, char** argv) {
         if (a.flag("tsv") && a.flag("table")) throw UsageError("give --tsv or --table, not both");
         double fmax = a.real("fmax", 1.0, 1e6);
         std::string frame = a.choice("frame", {"fixed", "rotating"});
-        double basis = a.real("basis-factor", 1.2, 10.0);
         std::vector<double> speeds = a.given("omega") ? cli::parse_real_range(a.str("omega"), "omega")
                                                       : cli::parse_real_range(a.str("speed"), "speed");
         if (a.flag("table")) {
@@ -64,17 +74,36 @@ int main(int argc, char** argv) {
             if (v < 0) throw UsageError("speeds must be >= 0 (the sense of rotation is fixed: +z)");
 
         io::MatFile in = ctx.read_container();
-        io::expect_kind(in, "axi-matrices", ctx.input_name());
-        models::AxiMatrices m = models::get_axi_matrices(in);
+        const bool fe3d = io::expect_kind_of(in, {"axi-matrices", "fe3d-matrices"}, ctx.input_name()) == "fe3d-matrices";
+        if (fe3d && a.flag("table")) throw UsageError("--table: the paper's Table 1 layout is made from the axi model");
+        if (fe3d && !a.given("speed") && !a.given("omega"))
+            throw UsageError("fe3d: give --speed or --omega (each 3-D speed costs about a minute at the paper's size)");
+        if (!fe3d && a.flag("no-sturm")) throw UsageError("--no-sturm applies to fe3d matrices only");
 
         analysis::CampbellSpec cs;
         cs.fmax_hz = fmax;
         cs.frame = frame == "fixed" ? analysis::Frame::Fixed : analysis::Frame::Rotating;
         cs.threads = ctx.threads();
-        cs.basis_factor = basis;
+        cs.basis_factor = a.given("basis-factor") ? a.real("basis-factor", 1.2, 10.0) : (fe3d ? 2.0 : 3.0);
         cs.full_solver = a.flag("full");
         cs.keep_vectors = !a.flag("no-vectors") || a.flag("table");
-        double R = m.mesh.R0;
+        if (fe3d) cs.rel_tol = 1e-6;
+
+        std::optional<models::AxiMatrices> axi;
+        std::optional<models::Fe3dMatrices> solid;
+        double R0 = 0;
+        if (fe3d) {
+            solid = models::get_fe3d_matrices(in);
+            R0 = solid->mesh.R0;
+        } else {
+            axi = models::get_axi_matrices(in);
+            R0 = axi->mesh.R0;
+        }
+        io::MatFile out = io::make_container("campbell", fe3d ? "SI: rad/s, Hz, km/h; X + i Xi Cartesian" : "SI: rad/s, Hz, km/h; X real form",
+                                             ctx.provenance(), &in);
+        in = io::MatFile();  // its matrices are in axi/solid now
+
+        double R = R0;
         if (a.given("radius")) R = a.real("radius", 1e-3, 100.0);
         if (!a.given("omega") && !(R > 0)) throw DataError("the mesh has no rolling radius R0; give --radius or --omega");
         for (double v : speeds) {
@@ -83,23 +112,35 @@ int main(int argc, char** argv) {
             cs.speed_kmh.push_back(Omega * R / units::kmh_to_ms);
         }
         auto t0 = std::chrono::steady_clock::now();
-        analysis::CampbellResult r = analysis::campbell_axi(m, cs);
+        analysis::SolidCampbellOptions so;
+        so.sturm = !a.flag("no-sturm");
+        analysis::CampbellResult r = fe3d ? analysis::campbell_solid(*solid, cs, so) : analysis::campbell_axi(*axi, cs);
         double dt = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
         char msg[200];
         std::snprintf(msg, sizeof msg,
-                      "%d points (speed x harmonic), %zu roots, %.3f s; %d certified by Sturm count, %d by the full "
-                      "solver; %d roots refined by Newton iteration",
-                      r.points, r.roots.size(), dt, r.certified_points, r.full_solver_points, r.refined_roots);
+                      fe3d ? "%d speeds, %zu roots, %.3f s; %d certified by Sturm count; %d basis vectors added by "
+                             "residual correction"
+                           : "%d points (speed x harmonic), %zu roots, %.3f s; %d certified by Sturm count, %d by the full "
+                             "solver; %d roots refined by Newton iteration",
+                      r.points, r.roots.size(), dt, r.certified_points, fe3d ? r.refined_roots : r.full_solver_points,
+                      r.refined_roots);
         ctx.detail(msg);
-        if (r.certified_points < r.points && m.stiffening != models::Stiffening::Paper)
+        const models::Stiffening stiff = fe3d ? solid->stiffening : axi->stiffening;
+        if (r.certified_points < r.points && stiff != models::Stiffening::Paper && !a.flag("no-sturm")) {
+            if (fe3d)
+                throw NumericalError(std::to_string(r.points - r.certified_points) +
+                                     " speeds failed the Sturm count (a root in the band is missing): raise --basis-factor");
             ctx.warn(std::to_string(r.points - r.certified_points) + " points could not be certified by the Sturm count");
+        }
         if (a.flag("table")) {
-            ctx.write_text(analysis::table1_tsv(r, m.M));
+            ctx.write_text(analysis::table1_tsv(r, axi->M));
         } else if (a.flag("tsv")) {
             ctx.write_text(analysis::campbell_tsv(r));
         } else {
-            io::MatFile out = io::make_container("campbell", "SI: rad/s, Hz, km/h; X real form", ctx.provenance(), &in);
-            analysis::put_campbell(out, r, m);
+            if (fe3d)
+                analysis::put_solid_campbell(out, r, *solid);
+            else
+                analysis::put_campbell(out, r, *axi);
             ctx.write_container(out);
         }
     });
