@@ -521,7 +521,10 @@ void read_matrix(ByteSource& src, std::uint64_t nbytes, std::uint64_t at, MatFil
         if (__builtin_mul_overflow(numel, static_cast<std::uint64_t>(d), &numel))
             r.fail(dt.at, r.var() + ": dimension product overflows: " + dims_text(dims));
     }
-    if (numel > kMaxArrayBytes / 16)
+    // A sparse matrix's storage goes with its nonzeros (checked where they are read), not
+    // with rows x columns: only its column pointers must fit.
+    const std::uint64_t stored = cls == mxSPARSE ? (dims.size() > 1 ? static_cast<std::uint64_t>(dims[1]) : 0) : numel;
+    if (stored > kMaxArrayBytes / 16)
         r.fail(dt.at, r.var() + ": absurd size " + dims_text(dims) + " (more than 2^40 bytes)");
     if (dims.size() > 2) {
         if (std::any_of(dims.begin() + 2, dims.end(), [](std::int64_t d) { return d != 1; }))

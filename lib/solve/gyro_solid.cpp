@@ -287,11 +287,12 @@ SolidGyroSolution SolidGyroscopicSolver::solve(double Omega) const {
             Cplx rq = root.omega;
             const double e1 = s.estimate(Omega, root.omega, root.x, r, s.ks_symmetric ? &rq : nullptr);
             root.error_estimate = std::min(e1, e1 * e1 / root.gap);
-            // Symmetric Ks: P is Hermitian and the Rayleigh root is the better estimate of
-            // a real root; whether all roots in the band are real is then proved by the
-            // inertia count below (it counts real roots only).
-            if (s.ks_symmetric && std::abs(rq - root.omega) <= std::max(root.error_estimate, 1e-12 * std::abs(root.omega)) * 10 +
-                                                                      std::abs(root.omega.imag()))
+            // Symmetric Ks: P is Hermitian and, for a root whose imaginary part is noise of
+            // the dense solver, the Rayleigh root is the better (real) estimate; that every
+            // root in the band is real is then proved by the inertia count below (it counts
+            // real roots only). A genuinely complex root (flutter) keeps its growth rate.
+            if (s.ks_symmetric && rq.imag() == 0.0 &&
+                std::abs(root.omega.imag()) <= std::max(opt.rel_tol * std::abs(root.omega), 10 * root.error_estimate))
                 root.omega = rq;
             const double rel = root.error_estimate / std::max(std::abs(root.omega), opt.zero_band);
             out.max_rel_error = std::max(out.max_rel_error, rel);

@@ -27,7 +27,7 @@ constexpr Eigen::Index kLargeModel = 20000;
 class ShiftInvertOp {
 public:
     using Scalar = double;
-    ShiftInvertOp(const io::SparseReal& K, const io::SparseReal& M) : K_(K), M_(M), large_(K.rows() > kLargeModel) {}
+    ShiftInvertOp(const io::SparseReal& K, const io::SparseReal& M, bool large) : K_(K), M_(M), large_(large) {}
     Eigen::Index rows() const { return K_.rows(); }
     Eigen::Index cols() const { return K_.cols(); }
     void set_shift(double sigma) {
@@ -69,9 +69,9 @@ private:
     SparseCholesky big_;
 };
 
-int negatives_below(const io::SparseReal& K, const io::SparseReal& M, double lambda_max) {
+int negatives_below(const io::SparseReal& K, const io::SparseReal& M, double lambda_max, bool large) {
     io::SparseReal Kmax = K - lambda_max * M;
-    if (K.rows() > kLargeModel) {
+    if (large) {
         SparseInertia inertia;
         return inertia.negatives(Kmax);
     }
@@ -111,17 +111,18 @@ void normalise_sign(Eigen::Ref<Eigen::VectorXd> x) {
     if (x[imax] < 0.0) x = -x;
 }
 
-SymModes lowest_modes(const io::SparseReal& K, const io::SparseReal& M, double lambda_max) {
+SymModes lowest_modes(const io::SparseReal& K, const io::SparseReal& M, double lambda_max, Factorization f) {
     const Eigen::Index n = K.rows();
+    const bool large = f == Factorization::Supernodal || (f == Factorization::Auto && n > kLargeModel);
     SymModes out;
     // A shift well below the rigid modes but not so far that convergence suffers.
     const double sigma = -1e-2 * lambda_max;
-    ShiftInvertOp op(K, M);
+    ShiftInvertOp op(K, M, large);
     // The count (an LDL^T of K - lambda_max M) first: it also checks the input. The
     // large-model factorisations are never run side by side: Debian's serial OpenBLAS,
     // which both call, is not safe to call from two threads at once (measured: the second
     // factorisation fails at random).
-    out.sturm_count = negatives_below(K, M, lambda_max);
+    out.sturm_count = negatives_below(K, M, lambda_max, large);
     op.set_shift(sigma);
     const int want = out.sturm_count;
     if (want == 0) {

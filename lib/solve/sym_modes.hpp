@@ -17,7 +17,12 @@ struct SymModes {
 // All eigenpairs with lambda < lambda_max (K symmetric PSD, M SPD). `shift` < 0 sets
 // the Lanczos shift (default: -1e-2 * lambda_max, safely below the rigid modes).
 // NumericalError if Lanczos does not converge or finds fewer than the Sturm count.
-SymModes lowest_modes(const io::SparseReal& K, const io::SparseReal& M, double lambda_max);
+// Which sparse factorisations: Eigen's simplicial ones (small models: no BLAS overhead),
+// or CHOLMOD supernodal + MUMPS (large: BLAS-3). Auto picks by size (20,000 DOFs).
+enum class Factorization { Auto, Simplicial, Supernodal };
+
+SymModes lowest_modes(const io::SparseReal& K, const io::SparseReal& M, double lambda_max,
+                      Factorization f = Factorization::Auto);
 
 // Makes eigenvectors canonical so that results are reproducible bit for bit: the
 // entry of largest magnitude (first such index) is made positive.

@@ -2,7 +2,7 @@
 # campbell as users run it: the roots table, the Table 1 layout, the container; physics of the
 # rotating free-free wheel; same bytes whatever the thread count; exit codes on bad input.
 . "$(dirname "$0")/lib.sh"
-require profile2mesh assemble modes campbell mactrack matinfo
+require profile2mesh assemble modes campbell mactrack matinfo extrude3d
 make_wheel
 
 R0=$(matinfo --dump --var R0 mesh.mat | awk 'NR == 3 { print $1 }')
@@ -174,7 +174,7 @@ campbell --fmax 3000 --speed 0:300:150 --threads 2 --tsv < axi.mat > th2.tsv 2> 
 same_bytes th1.tsv th2.tsv "campbell --tsv, --threads 1 vs 2"
 
 # ---- bad input -------------------------------------------------------------------------
-bad_container_inputs campbell axi-matrices mesh.mat axi.mat --fmax 1000 --speed 0
+bad_container_inputs campbell "axi-matrices or fe3d-matrices container" mesh.mat axi.mat --fmax 1000 --speed 0
 E='^campbell: error: '
 for bad in "--fmax -5@--fmax: -5 is out of range" "--fmax abc@--fmax: expected a number, got 'abc'" \
     "--speed 300:0:5@--speed: the stop is below the start" "--speed 0:300:0@--speed: the step must be positive" \
@@ -199,5 +199,51 @@ expect_exit 2 "$E.*(rotating|--frame).*(stiffening|paper)|$E.*(stiffening|paper)
 no_file out.mat
 # The fixed frame is fine on the same matrices.
 run_ok "campbell --stiffening paper matrices, fixed frame" -- campbell --fmax 1000 --speed 300 --tsv -i paper.mat
+
+
+# ---- the 3-D model (fe3d) --------------------------------------------------------------------
+# A coarse revolved wheel: the same table, every speed certified, and the 3-D branches next
+# to the axi ones of the same section (H8 on 24 sectors: a few per cent, growing with h).
+extrude3d --sectors 24 -i mesh.mat | assemble --model fe3d -o f3.mat 2> /dev/null || { fail "fe3d matrices"; finish; }
+run_ok "campbell fe3d --tsv" -- campbell -v --fmax 2000 --speed 0:300:300 --tsv -i f3.mat && cp run.out c3.tsv
+header_is c3.tsv speed_kmh omega_rad_s h direction freq_hz growth_1_s nc family error_hz
+grep -q "2 certified by Sturm count" run.err && pass || fail "fe3d: both speeds certified: $(cat run.err)"
+awk_check "fe3d roots: real, verified to 1e-6, h = 0 standing" c3.tsv '
+    NR == 1 { next }
+    NF != 9 { print "line " NR ": " NF " fields"; next }
+    $6 != 0 { print "line " NR ": growth " $6 }
+    $5 > 1 && $9 > 1e-6 * $5 { print "line " NR ": error " $9 " Hz at " $5 " Hz" }
+    $3 == 0 && $4 != "standing" { print "line " NR ": h = 0 is " $4 }'
+campbell --fmax 2000 --speed 0:300:300 --tsv -i axi.mat > ca.tsv 2> /dev/null
+{ sed 's/^/axi\t/' ca.tsv; sed 's/^/fe3d\t/' c3.tsv; } > both.tsv
+# On this coarse H8 mesh the 3-D wheel is up to ~10 % stiffer (locking, facets: the unit
+# tests compare converged meshes to 1 %); the speed effect itself must agree branch by
+# branch: f(300 km/h) - f(rest) of the same branch, 3-D vs axi.
+awk_check "fe3d vs axi: speed shift of each branch (h <= 2)" both.tsv '
+    $2 == "speed_kmh" || $9 == "rigid" { next }
+    { k = $4 SUBSEP $5 SUBSEP $9 SUBSEP $8; r = ++n[$1, $2, k]; k = k SUBSEP r }
+    $2 == 0 { rest[$1, $4, $9, $8, r] = $6; next }
+    { f[$1, k] = $6; h[k] = $4; key[k] = 1 }
+    END {
+        for (k in key) {
+            split(k, p, SUBSEP)
+            if (h[k] > 2 || !(("axi", k) in f) || !(("fe3d", k) in f)) continue
+            ra = rest["axi", p[1], p[3], p[4], p[5]]; r3 = rest["fe3d", p[1], p[3], p[4], p[5]]
+            if (ra == "" || r3 == "" || f["axi", k] > 1900) continue
+            da = f["axi", k] - ra; d3 = f["fe3d", k] - r3; m++
+            e = d3 - da; if (e < 0) e = -e
+            if (e > 0.1 * (da < 0 ? -da : da) + 0.5) print "h " p[1] " " p[2] ": shift " d3 " Hz, axi " da " Hz"
+            if (f["fe3d", k] / f["axi", k] > 1.12 || f["fe3d", k] / f["axi", k] < 0.99) print "h " p[1] " " p[2] ": " f["fe3d", k] " vs axi " f["axi", k]
+        }
+        if (m < 6) print "only " m " branches matched"
+    }'
+expect_exit 2 "^campbell: error: fe3d: give --speed or --omega" -- campbell -i f3.mat --tsv
+expect_exit 2 "^campbell: error: --table: .*axi model" -- campbell -i f3.mat --table --speed 300
+expect_exit 2 "^campbell: error: --frame rotating: .*fixed" -- campbell -i f3.mat --speed 300 --frame rotating --tsv
+expect_exit 2 "^campbell: error: --no-sturm applies to fe3d" -- campbell -i axi.mat --speed 300 --no-sturm --tsv
+campbell --fmax 2000 --speed 300 --no-sturm -i f3.mat -o c3.mat 2> /dev/null
+kind_is c3.mat campbell
+expect_exit 3 "^mactrack: error: .*model 'fe3d'" -- mactrack -i c3.mat -o t.mat
+no_file t.mat
 
 finish

@@ -1,7 +1,10 @@
 // extrude3d: a section mesh -> the 3-D solid of revolution (hexahedra), with exports.
 #include "cli/tool.hpp"
 #include "core/errors.hpp"
+#include "cli/atomic_file.hpp"
 #include "io/container.hpp"
+#include "io/export_inp.hpp"
+#include "io/file_extension.hpp"
 #include "io/mesh_export.hpp"
 #include "mesh/extrude.hpp"
 #include "mesh/section_mesh.hpp"
@@ -10,7 +13,12 @@
 #include <algorithm>
 #include <cctype>
 #include <chrono>
+#include <cerrno>
 #include <cstdio>
+#include <cstring>
+#include <set>
+#include <stdexcept>
+#include <unistd.h>
 
 namespace {
 
@@ -42,6 +50,31 @@ void check_extension(const std::string& path) {
                          (ext.empty() ? std::string(" (no extension)") : " '" + ext + "'") + "; supported: " + list);
 }
 
+// export_mesh writes every .inp with the default InpOptions, so the .inp files are built
+// here with --inp-modes. All of them are built and their directories checked before
+// export_mesh writes the others, so a bad export still leaves no file behind.
+void export_with_inp_options(const std::vector<std::string>& paths, const ew::mesh::SolidMesh& m,
+                             const ew::io::InpOptions& inp) {
+    std::vector<std::string> others;
+    std::vector<std::pair<std::string, std::string>> decks;
+    std::set<std::string> seen;
+    for (const auto& p : paths) {
+        if (ew::io::lower_extension(p) != ".inp") {
+            others.push_back(p);
+            continue;
+        }
+        if (!seen.insert(p).second) throw ew::UsageError("--export: " + p + " would be written twice");
+        decks.emplace_back(p, ew::io::inp_text(m, inp));
+    }
+    for (const auto& [path, bytes] : decks) {
+        const auto slash = path.find_last_of('/');
+        const std::string dir = slash == std::string::npos ? "." : (slash == 0 ? "/" : path.substr(0, slash));
+        if (access(dir.c_str(), W_OK | X_OK) != 0) throw std::runtime_error("cannot write " + path + ": " + std::strerror(errno));
+    }
+    if (!others.empty()) ew::io::export_mesh(others, m);
+    for (const auto& [path, bytes] : decks) ew::cli::write_file_atomically(path, bytes);
+}
+
 std::string ms(double s) {
     char b[32];
     std::snprintf(b, sizeof b, "%.1f ms", s * 1e3);
@@ -54,7 +87,7 @@ int main(int argc, char** argv) {
     ew::cli::Spec spec;
     spec.name = "extrude3d";
     spec.purpose = "revolve a section mesh into a 3-D solid mesh of hexahedra (Model 1's geometry)";
-    spec.synopsis = "extrude3d [--sectors N] [--export FILE[,FILE...]] [-i FILE] [-o FILE]";
+    spec.synopsis = "extrude3d [--sectors N] [--export FILE[,FILE...]] [--inp-modes N] [-i FILE] [-o FILE]";
     spec.description =
         "  Reads a section-mesh container (profile2mesh) and writes a solid-mesh container (SI\n"
         "  units, m): the section (z, r) revolved about the z axis into N equal sectors,\n"
@@ -84,6 +117,7 @@ int main(int argc, char** argv) {
     spec.options = {
         {"sectors", 0, "N", "number of sectors around the axis (>= 3)", "132"},
         {"export", 0, "FILE[,FILE]", "also write the mesh to FILE, format by extension (see above)", ""},
+        {"inp-modes", 0, "N", "eigenvalues the .inp's *FREQUENCY step requests, rigid modes included (1..10000)", "30"},
     };
     spec.examples = {
         {"profile2mesh | extrude3d > wheel.solid.mat", "the paper's 3-D wheel: 45,540 nodes, 38,808 H8 elements"},
@@ -92,6 +126,8 @@ int main(int argc, char** argv) {
         {"profile2mesh --order 2 | extrude3d --sectors 48 -v | matinfo", "20-node bricks, summarised"},
         {"profile2mesh | extrude3d --export wheel.inp,wheel.msh -o wheel.solid.mat",
          "the paper's mesh for CalculiX (ccx -i wheel) and for Gmsh"},
+        {"profile2mesh --size 30 | extrude3d --sectors 24 --export coarse.inp --inp-modes 60 > coarse.solid.mat",
+         "a coarse deck whose *FREQUENCY step asks for 60 eigenvalues"},
     };
     spec.reads_input = true;
     return ew::cli::run(argc, argv, spec, [](ew::cli::Context& ctx) {
@@ -100,6 +136,11 @@ int main(int argc, char** argv) {
         std::vector<std::string> exports;
         if (a.given("export")) exports = split_exports(a.str("export"));
         for (const auto& p : exports) check_extension(p);
+        ew::io::InpOptions inp;
+        inp.frequencies = static_cast<int>(a.integer("inp-modes", 1, 10000));
+        const bool has_inp = std::any_of(exports.begin(), exports.end(),
+                                         [](const std::string& p) { return ew::io::lower_extension(p) == ".inp"; });
+        if (a.given("inp-modes") && !has_inp) throw ew::UsageError("--inp-modes: no .inp file in --export");
 
         ew::io::MatFile in = ctx.read_container();
         ew::io::expect_kind(in, "section-mesh", ctx.input_name());
@@ -113,7 +154,7 @@ int main(int argc, char** argv) {
                    std::to_string(m.num_elements()) + " " + ew::mesh::to_string(m.type) + " elements, " +
                    std::to_string(3L * m.num_nodes()) + " DOF (" + ms(std::chrono::duration<double>(t1 - t0).count()) + ")");
         if (!exports.empty()) {
-            ew::io::export_mesh(exports, m);
+            export_with_inp_options(exports, m, inp);
             const auto t2 = std::chrono::steady_clock::now();
             ctx.detail("exported " + a.str("export") + " (" + ms(std::chrono::duration<double>(t2 - t1).count()) + ")");
         }
