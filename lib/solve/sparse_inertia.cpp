@@ -1,6 +1,7 @@
 #include "solve/sparse_inertia.hpp"
 
 #include "core/errors.hpp"
+#include "core/memory.hpp"
 #include "solve/blas_guard.hpp"
 
 #include <algorithm>
@@ -98,7 +99,17 @@ int SparseInertia::negatives(const io::SparseReal& A) {
     if (A.rows() == 0) return 0;
     bool changed = impl_->load(A);
     std::lock_guard<std::mutex> lock(blas_mutex());
-    impl_->run(changed ? 4 : 2);
+    if (changed) {
+        // Analysis first: its memory estimate decides whether the factorisation can run.
+        impl_->run(1);
+        const double need = 1e6 * infog(impl_->id, 17);
+        const double have = static_cast<double>(available_memory_bytes());
+        if (have > 0 && need > have)
+            throw NumericalError("the LDL^T of a " + std::to_string(A.rows()) + "-DOF matrix needs about " +
+                                 format_bytes(need) + " but " + format_bytes(have) +
+                                 " are available: use a coarser mesh or a machine with more memory");
+    }
+    impl_->run(2);
     impl_->analysed = true;
     if (infog(impl_->id, 28) > 0)
         throw NumericalError("zero pivot in the Sturm count: the shift is an eigenvalue to working precision");

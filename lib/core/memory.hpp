@@ -1,0 +1,15 @@
+// How much memory the machine can give us now, so that a factorisation that will not fit
+// is refused with its estimate before it starts (instead of swapping or being killed).
+#pragma once
+#include <cstdint>
+#include <string>
+
+namespace ew {
+
+// MemAvailable of /proc/meminfo [bytes]; 0 if it cannot be read (the check is then skipped).
+std::uint64_t available_memory_bytes();
+
+// "3.2 GB"
+std::string format_bytes(double bytes);
+
+}  // namespace ew
