@@ -35,25 +35,16 @@ AxiModes axi_modes(const models::AxiMatrices& m, double fmax_hz, int threads) {
 
 void put_axi_modes(io::MatFile& f, const AxiModes& modes, const models::AxiMatrices& m) {
     const Eigen::Index n = m.M.rows(), k = static_cast<Eigen::Index>(modes.modes.size());
-    std::vector<std::int64_t> h, nc, fam, mult;
-    Eigen::MatrixXd freq(k, 1), X(n, k);
+    std::vector<ModeTableRow> rows;
+    Eigen::MatrixXd X(n, k);
     for (Eigen::Index i = 0; i < k; ++i) {
         const AxiMode& md = modes.modes[i];
-        h.push_back(md.h);
-        nc.push_back(md.label.nc);
-        fam.push_back(static_cast<int>(md.label.family));
-        mult.push_back(md.h == 0 ? 1 : 2);
-        freq(i, 0) = md.freq_hz;
+        rows.push_back({md.h, md.freq_hz, md.label, md.h == 0 ? 1 : 2});
         X.col(i) = md.x;
     }
     f.set("model", std::string("axi"));
     f.set("fmax_hz", io::scalar_value(modes.fmax_hz));
-    f.set("h", io::IntArray::column(h));
-    f.set("freq_hz", freq);
-    f.set("nc", io::IntArray::column(nc));
-    f.set("family", io::IntArray::column(fam));
-    f.set("family_names", std::string("rigid,axial,radial,circumferential"));
-    f.set("multiplicity", io::IntArray::column(mult));
+    put_mode_table(f, rows);
     f.set("X", X);
     f.set("M", m.M);
     mesh::put_section_mesh(f, m.mesh, "mesh_");

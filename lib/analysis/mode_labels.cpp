@@ -78,4 +78,22 @@ ModeLabel label_axi_mode(const mesh::SectionMesh& mesh, const io::SparseReal& M,
     return lab;
 }
 
+void put_mode_table(io::MatFile& f, const std::vector<ModeTableRow>& rows) {
+    std::vector<std::int64_t> h, nc, fam, mult;
+    Eigen::MatrixXd freq(static_cast<Eigen::Index>(rows.size()), 1);
+    for (size_t i = 0; i < rows.size(); ++i) {
+        h.push_back(rows[i].h);
+        nc.push_back(rows[i].label.nc);
+        fam.push_back(static_cast<int>(rows[i].label.family));
+        mult.push_back(rows[i].multiplicity);
+        freq(static_cast<Eigen::Index>(i), 0) = rows[i].freq_hz;
+    }
+    f.set("h", io::IntArray::column(h));
+    f.set("freq_hz", freq);
+    f.set("nc", io::IntArray::column(nc));
+    f.set("family", io::IntArray::column(fam));
+    f.set("family_names", std::string("rigid,axial,radial,circumferential"));
+    f.set("multiplicity", io::IntArray::column(mult));
+}
+
 }  // namespace ew::analysis

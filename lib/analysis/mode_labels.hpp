@@ -6,6 +6,7 @@
 
 #include <Eigen/Dense>
 #include <string>
+#include <vector>
 
 namespace ew::analysis {
 
@@ -26,5 +27,15 @@ struct ModeLabel {
 // noise near a node line is not counted twice).
 ModeLabel label_axi_mode(const mesh::SectionMesh& mesh, const io::SparseReal& M, const Eigen::VectorXd& x,
                          double freq_hz, double rigid_hz);
+
+// The columns every modes container has, one row per mode: h, freq_hz, nc, family (codes)
+// with family_names, multiplicity.
+struct ModeTableRow {
+    int h = 0;
+    double freq_hz = 0;
+    ModeLabel label;
+    int multiplicity = 1;
+};
+void put_mode_table(io::MatFile& f, const std::vector<ModeTableRow>& rows);
 
 }  // namespace ew::analysis

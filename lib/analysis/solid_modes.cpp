@@ -44,27 +44,19 @@ SolidModes solid_modes(const models::Fe3dMatrices& m, double fmax_hz, int thread
 
 void put_solid_modes(io::MatFile& f, const SolidModes& modes, const models::Fe3dMatrices& m) {
     const Eigen::Index k = static_cast<Eigen::Index>(modes.modes.size());
-    std::vector<std::int64_t> h, nc, fam, mult, pair;
-    Eigen::MatrixXd freq(k, 1), purity(k, 1);
+    std::vector<ModeTableRow> rows;
+    std::vector<std::int64_t> pair;
+    Eigen::MatrixXd purity(k, 1);
     for (Eigen::Index i = 0; i < k; ++i) {
         const SolidMode& md = modes.modes[i];
-        h.push_back(md.label.h);
-        nc.push_back(md.label.label.nc);
-        fam.push_back(static_cast<int>(md.label.label.family));
-        mult.push_back(md.pair >= 0 ? 2 : 1);
+        rows.push_back({md.label.h, md.freq_hz, md.label.label, md.pair >= 0 ? 2 : 1});
         pair.push_back(md.pair + 1);
-        freq(i, 0) = md.freq_hz;
         purity(i, 0) = md.label.h_fraction;
     }
     f.set("model", std::string("fe3d"));
     f.set("fmax_hz", io::scalar_value(modes.fmax_hz));
     f.set("sturm_count", io::IntArray::column({modes.sturm_count}));
-    f.set("h", io::IntArray::column(h));
-    f.set("freq_hz", freq);
-    f.set("nc", io::IntArray::column(nc));
-    f.set("family", io::IntArray::column(fam));
-    f.set("family_names", std::string("rigid,axial,radial,circumferential"));
-    f.set("multiplicity", io::IntArray::column(mult));
+    put_mode_table(f, rows);
     f.set("pair", io::IntArray::column(pair));
     f.set("h_fraction", purity);
     f.set("X", modes.X);
