@@ -9,14 +9,15 @@
 
 namespace ew::analysis {
 
-AxiModes axi_modes(const models::AxiMatrices& m, double fmax_hz, int threads) {
+AxiModes axi_modes(const models::AxiMatrices& m, double fmax_hz, int threads, int count) {
     std::vector<int> hs;
     for (const auto& [h, blocks] : m.harmonic) hs.push_back(h);
     std::vector<std::vector<AxiMode>> per(hs.size());
     const double wmax = units::hz_to_rad(fmax_hz);
     parallel_for(static_cast<int>(hs.size()), threads, [&](int i, int) {
         const int h = hs[i];
-        solve::SymModes sm = solve::lowest_modes(m.harmonic.at(h).K, m.M, wmax * wmax);
+        solve::SymModes sm = count > 0 ? solve::first_modes(m.harmonic.at(h).K, m.M, count)
+                                       : solve::lowest_modes(m.harmonic.at(h).K, m.M, wmax * wmax);
         for (Eigen::Index k = 0; k < sm.lambda.size(); ++k) {
             AxiMode md;
             md.h = h;
@@ -27,9 +28,12 @@ AxiModes axi_modes(const models::AxiMatrices& m, double fmax_hz, int threads) {
         }
     });
     AxiModes out;
-    out.fmax_hz = fmax_hz;
+    out.fmax_hz = count > 0 ? 0.0 : fmax_hz;
     for (auto& v : per)
-        for (auto& md : v) out.modes.push_back(std::move(md));
+        for (auto& md : v) {
+            if (count > 0) out.fmax_hz = std::max(out.fmax_hz, md.freq_hz);
+            out.modes.push_back(std::move(md));
+        }
     return out;
 }
 

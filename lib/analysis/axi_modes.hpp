@@ -25,7 +25,9 @@ struct AxiModes {
 // round-off, typically micro-hertz).
 inline constexpr double kRigidHz = 1e-2;
 
-AxiModes axi_modes(const models::AxiMatrices& m, double fmax_hz, int threads);
+// count > 0: the first `count` modes of every harmonic instead of those below fmax_hz
+// (fmax_hz is then set to the highest frequency kept).
+AxiModes axi_modes(const models::AxiMatrices& m, double fmax_hz, int threads, int count = 0);
 
 // Variables: model 'axi', fmax_hz, h, freq_hz, nc, family (codes) with family_names,
 // multiplicity (1 for h = 0, 2 otherwise: the +-h travelling pair), X (3N x modes),

@@ -12,11 +12,11 @@
 
 namespace ew::analysis {
 
-SolidModes solid_modes(const models::Fe3dMatrices& m, double fmax_hz, int threads) {
+SolidModes solid_modes(const models::Fe3dMatrices& m, double fmax_hz, int threads, int count) {
     const double wmax = units::hz_to_rad(fmax_hz);
-    solve::SymModes sm = solve::lowest_modes(m.K, m.M, wmax * wmax);
+    solve::SymModes sm = count > 0 ? solve::first_modes(m.K, m.M, count) : solve::lowest_modes(m.K, m.M, wmax * wmax);
     SolidModes out;
-    out.fmax_hz = fmax_hz;
+    out.fmax_hz = count > 0 && sm.lambda.size() ? units::rad_to_hz(std::sqrt(std::max(0.0, sm.lambda.maxCoeff()))) : fmax_hz;
     out.sturm_count = sm.sturm_count;
     out.X = std::move(sm.X);
     const int k = static_cast<int>(sm.lambda.size());

@@ -28,7 +28,9 @@ struct SolidModes {
 // tolerance (an exactly cyclic mesh makes the +-h pair equal to round-off, ~1e-12).
 inline constexpr double kPairRelTol = 1e-7;
 
-SolidModes solid_modes(const models::Fe3dMatrices& m, double fmax_hz, int threads);
+// count > 0: the first `count` modes instead of those below fmax_hz (fmax_hz is then the
+// highest frequency kept; a degenerate pair at the cut is kept whole).
+SolidModes solid_modes(const models::Fe3dMatrices& m, double fmax_hz, int threads, int count = 0);
 
 // Variables: model 'fe3d', fmax_hz, sturm_count, freq_hz, h, nc, family (codes) with
 // family_names, multiplicity (2 for a member of a degenerate pair, else 1), pair (1-based

@@ -123,6 +123,7 @@ SymModes lowest_modes(const io::SparseReal& K, const io::SparseReal& M, double l
     // which both call, is not safe to call from two threads at once (measured: the second
     // factorisation fails at random).
     out.sturm_count = negatives_below(K, M, lambda_max, large);
+    out.lambda_max = lambda_max;
     op.set_shift(sigma);
     const int want = out.sturm_count;
     if (want == 0) {
@@ -170,6 +171,45 @@ SymModes lowest_modes(const io::SparseReal& K, const io::SparseReal& M, double l
     }
     throw NumericalError("shift-invert Lanczos found " + std::to_string(got) + " of the " + std::to_string(want) +
                          " modes below the frequency bound (Sturm count); try a lower --fmax or a finer mesh check");
+}
+
+SymModes first_modes(const io::SparseReal& K, const io::SparseReal& M, int count, Factorization f) {
+    if (count < 1) throw UsageError("the number of modes must be >= 1");
+    const Eigen::Index n = K.rows();
+    if (count >= n) throw UsageError("asked for " + std::to_string(count) + " modes of a model with " + std::to_string(n) + " DOFs");
+    const bool large = f == Factorization::Supernodal || (f == Factorization::Auto && n > kLargeModel);
+    const double start = std::pow(2 * 3.141592653589793 * 500.0, 2);
+    double lo = 0, hi = start;
+    int neg = negatives_below(K, M, hi, large);
+    while (neg <= count) {
+        lo = hi;
+        hi *= 4;
+        if (hi > 1e30) throw NumericalError("no bound found below which the model has " + std::to_string(count) + " modes");
+        neg = negatives_below(K, M, hi, large);
+    }
+    // Keep the Lanczos run near the size asked for: bisect (geometrically) while the bound
+    // holds many more modes than wanted.
+    for (int it = 0; it < 6 && neg > 2 * count + 10 && lo > 0; ++it) {
+        const double mid = std::sqrt(lo * hi);
+        const int nm = negatives_below(K, M, mid, large);
+        if (nm > count) {
+            hi = mid;
+            neg = nm;
+        } else {
+            lo = mid;
+        }
+    }
+    SymModes all = lowest_modes(K, M, hi, f);
+    Eigen::Index keep = count;
+    while (keep < all.lambda.size() &&
+           all.lambda[keep] - all.lambda[count - 1] <= 1e-8 * std::max(std::abs(all.lambda[count - 1]), 1e-300))
+        ++keep;
+    SymModes out;
+    out.lambda = all.lambda.head(keep);
+    out.X = all.X.leftCols(keep);
+    out.sturm_count = all.sturm_count;
+    out.lambda_max = all.lambda_max;
+    return out;
 }
 
 }  // namespace ew::solve

@@ -12,6 +12,7 @@ struct SymModes {
     Eigen::VectorXd lambda;  // ascending, omega^2 [rad^2/s^2]
     Eigen::MatrixXd X;       // M-orthonormal columns, sign-normalised
     int sturm_count = 0;     // eigenvalues below lambda_max by inertia
+    double lambda_max = 0;   // the bound the count was made at
 };
 
 // All eigenpairs with lambda < lambda_max (K symmetric PSD, M SPD). `shift` < 0 sets
@@ -23,6 +24,12 @@ enum class Factorization { Auto, Simplicial, Supernodal };
 
 SymModes lowest_modes(const io::SparseReal& K, const io::SparseReal& M, double lambda_max,
                       Factorization f = Factorization::Auto);
+
+// The `count` lowest eigenpairs (a degenerate cluster at the cut is kept whole). The bound
+// is found by inertia counts (x4 steps from (2 pi 500 Hz)^2, then bisection so that it
+// holds at most about twice the modes asked for); the result is lowest_modes at it, cut.
+SymModes first_modes(const io::SparseReal& K, const io::SparseReal& M, int count,
+                     Factorization f = Factorization::Auto);
 
 // Makes eigenvectors canonical so that results are reproducible bit for bit: the
 // entry of largest magnitude (first such index) is made positive.

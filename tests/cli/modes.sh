@@ -91,4 +91,17 @@ expect_exit 2 "^modes: error: option --tsv takes no value" -- modes --tsv=yes < 
 # A modes file is not matrices.
 expect_exit 3 "^modes: error: expected an axi-matrices or fe3d-matrices container in m.mat, got kind 'modes'" -- modes -i m.mat
 
+# --count: the first N of each harmonic are the first N rows of that harmonic in the
+# --fmax listing (which holds more), and the two selections cannot be combined.
+run_ok "modes -n 3" -- modes -n 3 --tsv -i axi.mat && cp run.out n3.tsv
+modes --fmax 6000 --tsv -i axi.mat > f6.tsv 2> /dev/null
+awk_check "modes -n 3 = the lowest 3 of every harmonic" n3.tsv '
+    NR == 1 { next }
+    { c[$3]++; f[$3, c[$3]] = $2 }
+    END { while ((getline line < "f6.tsv") > 0) { split(line, p, "\t"); if (p[1] == "mode") continue; k[p[3]]++; g[p[3], k[p[3]]] = p[2] }
+          for (h in c) { if (c[h] != 3) print "h " h ": " c[h] " modes"; for (i = 1; i <= 3; i++) { d = f[h, i] - g[h, i]; if (d < 0) d = -d
+              if (g[h, i] < 0.01 ? f[h, i] >= 0.01 : d > 1e-8 * g[h, i]) print "h " h " #" i ": " f[h, i] " vs " g[h, i] } } }'
+expect_exit 2 "^modes: error: give --fmax or --count, not both" -- modes -n 3 --fmax 3000 -i axi.mat
+expect_exit 2 "^modes: error: --count" -- modes -n 0 -i axi.mat
+
 finish

@@ -107,3 +107,20 @@ TEST(LowestModes, SupernodalAndSimplicialPathsAgree) {
     ASSERT_GT(a.lambda.size(), 20);
     for (Eigen::Index k = 6; k < a.lambda.size(); ++k) EXPECT_NEAR(a.lambda[k], b.lambda[k], 1e-9 * lmax);
 }
+
+TEST(FirstModes, TheLowestCountWithAPairAtTheCutKeptWhole) {
+    models::Fe3dMatrices m = small_wheel(16);
+    const double lmax = std::pow(2 * 3.141592653589793 * 6000, 2);
+    solve::SymModes all = solve::lowest_modes(m.K, m.M, lmax);
+    ASSERT_GT(all.lambda.size(), 30);
+    for (int count : {7, 12, 25}) {
+        solve::SymModes first = solve::first_modes(m.K, m.M, count);
+        // A degenerate pair (the +-h waves of a cyclic mesh) split by the cut is kept whole.
+        int expect = count;
+        while (all.lambda[expect] - all.lambda[count - 1] <= 1e-8 * all.lambda[count - 1]) ++expect;
+        ASSERT_EQ(first.lambda.size(), expect) << "count " << count;
+        for (int k = 6; k < expect; ++k) EXPECT_NEAR(first.lambda[k], all.lambda[k], 1e-9 * all.lambda[k]);
+        EXPECT_GE(first.sturm_count, expect);
+    }
+    EXPECT_THROW(solve::first_modes(m.K, m.M, 0), UsageError);
+}

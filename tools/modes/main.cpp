@@ -1,6 +1,7 @@
 // modes: non-rotating natural frequencies and mode shapes, labelled.
 #include "analysis/axi_modes.hpp"
 #include "analysis/solid_modes.hpp"
+#include "core/errors.hpp"
 #include "cli/tool.hpp"
 #include "io/container.hpp"
 #include "models/axi_matrices.hpp"
@@ -27,22 +28,26 @@ int main(int argc, char** argv) {
         "  (fe3d: then pair h_fraction).";
     spec.options = {
         {"fmax", 0, "HZ", "highest frequency of interest", "5000"},
+        {"count", 'n', "N", "the first N modes instead (axi: of every harmonic), still Sturm-checked", ""},
         {"tsv", 0, "", "print a table instead of the container", ""},
     };
     spec.examples = {
         {"profile2mesh | assemble --harmonics 0:10 | modes --tsv", "the built-in wheel's modes below 5 kHz"},
         {"profile2mesh | assemble --harmonics 2:3 | modes --fmax 3000 -o wheel.modes.mat", "a few harmonics, to a file"},
+        {"profile2mesh | assemble --harmonics 0:3 | modes -n 4 --tsv", "the first 4 modes of each harmonic"},
         {"profile2mesh --size 40 | extrude3d --sectors 24 | assemble --model fe3d | modes --fmax 3000 --tsv",
          "the 3-D model (coarse, for a quick look)"},
     };
     return cli::run(argc, argv, spec, [&](cli::Context& ctx) {
         double fmax = ctx.args().real("fmax", 1.0, 1e6);
+        if (ctx.args().given("count") && ctx.args().given("fmax")) throw UsageError("give --fmax or --count, not both");
+        const int count = ctx.args().given("count") ? static_cast<int>(ctx.args().integer("count", 1, 100000)) : 0;
         io::MatFile in = ctx.read_container();
         if (io::expect_kind_of(in, {"axi-matrices", "fe3d-matrices"}, ctx.input_name()) == "fe3d-matrices") {
             models::Fe3dMatrices m = models::get_fe3d_matrices(in);
             io::MatFile out = io::make_container("modes", "SI: Hz, m; X Cartesian (see fe3d-matrices)", ctx.provenance(), &in);
             in = io::MatFile();  // the matrices are in m now: keep one copy at 3-D size
-            analysis::SolidModes modes = analysis::solid_modes(m, fmax, ctx.threads());
+            analysis::SolidModes modes = analysis::solid_modes(m, fmax, ctx.threads(), count);
             ctx.detail(std::to_string(modes.modes.size()) + " modes below " + ctx.args().str("fmax") +
                        " Hz (Sturm count " + std::to_string(modes.sturm_count) + ")");
             if (ctx.args().flag("tsv")) {
@@ -54,7 +59,7 @@ int main(int argc, char** argv) {
             return;
         }
         models::AxiMatrices m = models::get_axi_matrices(in);
-        analysis::AxiModes modes = analysis::axi_modes(m, fmax, ctx.threads());
+        analysis::AxiModes modes = analysis::axi_modes(m, fmax, ctx.threads(), count);
         ctx.detail(std::to_string(modes.modes.size()) + " modes below " + ctx.args().str("fmax") + " Hz");
         if (ctx.args().flag("tsv")) {
             ctx.write_text(analysis::axi_modes_tsv(modes));
