@@ -2,6 +2,7 @@
 
 #include "core/errors.hpp"
 #include "core/parallel.hpp"
+#include "solve/dense_gyro.hpp"
 #include "solve/gyro_common.hpp"
 #include "solve/sparse_cholesky.hpp"
 #include "solve/sparse_inertia.hpp"
@@ -147,17 +148,11 @@ struct SolidGyroscopicSolver::Impl {
                 throw DataError("the 3-D model's matrices differ in size");
     }
 
-    // Reduced roots of the linearisation, all of them, omega = i lambda.
+    // Reduced roots of the linearisation, all of them.
     void reduced_roots(const Reduced& red, double Omega, Eigen::VectorXcd& omega, Eigen::MatrixXcd& Z) const {
-        const Eigen::Index r = red.V.cols();
-        Eigen::MatrixXd A = Eigen::MatrixXd::Zero(2 * r, 2 * r);
-        A.topRightCorner(r, r).setIdentity();
-        A.bottomLeftCorner(r, r) = -(red.Kr + (Omega * Omega) * red.Ksr);
-        A.bottomRightCorner(r, r) = (-2.0 * Omega) * red.Gr;
-        Eigen::EigenSolver<Eigen::MatrixXd> es(A, true);
-        if (es.info() != Eigen::Success) throw NumericalError("reduced gyroscopic eigenproblem did not converge");
-        omega = Cplx(0, 1) * es.eigenvalues().array();
-        Z = es.eigenvectors().topRows(r);
+        DenseGyroRoots d = dense_gyroscopic_roots(red.Kr + (Omega * Omega) * red.Ksr, red.Gr, Omega);
+        omega = std::move(d.omega);
+        Z = std::move(d.Z);
     }
 
     // Residual r = P(omega) x of the full model; returns the first-order error estimate
