@@ -7,7 +7,18 @@
 #include "models/axi_matrices.hpp"
 #include "models/fe3d_matrices.hpp"
 
+#include <cstdio>
+
 using namespace ew;
+
+namespace {
+// The band the listing covers: --fmax, or with --count the highest frequency kept.
+std::string band(double fmax_hz) {
+    char b[48];
+    std::snprintf(b, sizeof b, "%.6g Hz", fmax_hz);
+    return b;
+}
+}  // namespace
 
 int main(int argc, char** argv) {
     cli::Spec spec;
@@ -48,8 +59,8 @@ int main(int argc, char** argv) {
             io::MatFile out = io::make_container("modes", "SI: Hz, m; X Cartesian (see fe3d-matrices)", ctx.provenance(), &in);
             in = io::MatFile();  // the matrices are in m now: keep one copy at 3-D size
             analysis::SolidModes modes = analysis::solid_modes(m, fmax, ctx.threads(), count);
-            ctx.detail(std::to_string(modes.modes.size()) + " modes below " + ctx.args().str("fmax") +
-                       " Hz (Sturm count " + std::to_string(modes.sturm_count) + ")");
+            ctx.detail(std::to_string(modes.modes.size()) + " modes below " + band(modes.fmax_hz) +
+                       " (Sturm count " + std::to_string(modes.sturm_count) + ")");
             if (ctx.args().flag("tsv")) {
                 ctx.write_text(analysis::solid_modes_tsv(modes));
                 return;
@@ -60,7 +71,7 @@ int main(int argc, char** argv) {
         }
         models::AxiMatrices m = models::get_axi_matrices(in);
         analysis::AxiModes modes = analysis::axi_modes(m, fmax, ctx.threads(), count);
-        ctx.detail(std::to_string(modes.modes.size()) + " modes below " + ctx.args().str("fmax") + " Hz");
+        ctx.detail(std::to_string(modes.modes.size()) + " modes below " + band(modes.fmax_hz));
         if (ctx.args().flag("tsv")) {
             ctx.write_text(analysis::axi_modes_tsv(modes));
             return;
