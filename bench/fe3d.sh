@@ -5,7 +5,8 @@
 #   bench/fe3d.sh [BIN [WORKDIR]]     BIN: the tools (default <repo>/install/bin)
 #                                     WORKDIR: where the files go (default: a new mktemp -d)
 # Environment: SECTORS (132), FMAX (5000 Hz), CCX_SECTORS (the ccx mesh; default SECTORS),
-#   CCX_MODES (eigenvalues asked of ccx when `modes` gave none; default 60), NO_CCX=1 (skip ccx).
+#   CCX_MODES (eigenvalues asked of ccx when `modes` gave none; default 60), NO_CCX=1 (skip ccx),
+#   NO_CAMPBELL=1 (skip the rotating 3-D model at 300 km/h and its comparison with the axi model).
 # Prints Markdown tables on stdout. A failed stage is reported as FAILED with its error and
 # the stages that do not need it still run; the exit status is then 1.
 #
@@ -21,6 +22,8 @@ set -uo pipefail
 timed() {
     local name=$1
     shift
+    # the load when the stage starts: the machine is shared, times mean little without it
+    cut -d' ' -f1 /proc/loadavg > "$work/$name.load"
     /usr/bin/time -f '%e %M' -o "$work/$name.time" "$@" > "$work/$name.out" 2> "$work/$name.err"
     local rc=$?
     [ $rc = 0 ] || { echo "FAILED $name (exit $rc): $(tail -n 1 "$work/$name.err")" >&2; failed=1; }
@@ -31,6 +34,8 @@ timed() {
 wall_s() { tail -n 1 "$work/$1.time" | cut -d' ' -f1; }
 rss_mb() { tail -n 1 "$work/$1.time" | awk '{ printf "%.0f", $2 / 1024 }'; }
 
+load_at() { cat "$work/$1.load" 2> /dev/null; }
+
 # ok NAME: the stage ran and succeeded (a failure or a signal makes time write 'Command ...').
 ok() { [ -s "$work/$1.time" ] && ! grep -q '^Command' "$work/$1.time"; }
 
@@ -38,9 +43,9 @@ ok() { [ -s "$work/$1.time" ] && ! grep -q '^Command' "$work/$1.time"; }
 row() {
     local name=$1 what=$2 target=${3:-}
     if ok "$name"; then
-        echo "| $what | $(wall_s "$name") | $(rss_mb "$name") | $target |"
+        echo "| $what | $(wall_s "$name") | $(rss_mb "$name") | $(load_at "$name") | $target |"
     else
-        echo "| $what | FAILED: $(tail -n 1 "$work/$name.err" 2> /dev/null | tr '|' '/') | | $target |"
+        echo "| $what | FAILED: $(tail -n 1 "$work/$name.err" 2> /dev/null | tr '|' '/') | | $(load_at "$name") | $target |"
     fi
 }
 
@@ -51,12 +56,14 @@ nnz_of() { "$bin/matinfo" "$1" | awk -v v="$2" '$1 == v { print $NF }'; }
 # rows_of FILE VAR: the first dimension of a variable.
 rows_of() { "$bin/matinfo" "$1" | awk -v v="$2" '$1 == v { split($3, d, "x"); print d[1] }'; }
 
-# ours_freqs TSV: one eigenfrequency a line, ascending. A row of `modes --tsv` stands for
-# `multiplicity` equal eigenvalues (the axi convention: h >= 1 rows are pairs), so it is
-# repeated to compare with ccx, which lists every eigenvalue.
+# ours_freqs TSV: one eigenfrequency a line, ascending. An axi row of `modes --tsv` stands for
+# `multiplicity` equal eigenvalues (h >= 1 rows are pairs), so it is repeated to compare with
+# ccx, which lists every eigenvalue; a fe3d row (it has the 'pair' column) is one eigenvalue,
+# both modes of a pair have their own row.
 ours_freqs() {
-    awk -F'\t' 'NR == 1 { if ($2 != "freq_hz" || $6 != "multiplicity") { print "bad header: " $0 > "/dev/stderr"; exit 1 }; next }
-                { for (k = 0; k < $6; k++) print $2 }' "$1" | sort -g
+    awk -F'\t' 'NR == 1 { if ($2 != "freq_hz" || $6 != "multiplicity") { print "bad header: " $0 > "/dev/stderr"; exit 1 }
+                          fe3d = ($7 == "pair"); next }
+                { for (k = 0; k < (fe3d ? 1 : $6); k++) print $2 }' "$1" | sort -g
 }
 
 # ccx_freqs DAT: the cycles/time column of ccx's eigenvalue table, in mode order.
@@ -76,6 +83,29 @@ max_rel_diff() {
               printf "%.3g %d\n", best, at }'
 }
 
+# The 3-D model against the axi one (same section, harmonics 0..10), rigid modes left out.
+# Rows are joined on a key and the rank (by frequency) within that key; prints one line per
+# match (key, axi Hz, 3-D Hz, difference %) and on stderr "matched N, worst D% (key)".
+# campbell TSV: speed_kmh omega h direction freq_hz growth nc family error_hz; key speed h direction family nc.
+join_campbell() {
+    join_ranked '$8 != "rigid" { print $1 "/h" $3 "/" $4 "/" $8 "/nc" $7 "\t" $5 }' "$1" "$2"
+}
+# modes TSV: axi  mode freq_hz h nc family multiplicity;
+#            fe3d mode freq_hz h nc family multiplicity pair h_fraction: a pair listed once.
+join_modes() {
+    join_ranked '$5 != "rigid" && (NF < 8 || $7 == 0 || $7 > $1) { print "h" $3 "/" $5 "/nc" $4 "\t" $2 }' "$1" "$2"
+}
+join_ranked() {
+    local pick=$1 axi=$2 fe=$3
+    rank_keys() { awk -F'\t' "NR > 1 && $pick" "$1" | sort -t$'\t' -k2,2g |
+                  awk -F'\t' '{ print $1 "/" (++r[$1]) "\t" $2 }' | sort; }
+    join -t$'\t' <(rank_keys "$axi") <(rank_keys "$fe") |
+        awk -F'\t' '{ d = 100 * ($3 / $2 - 1); a = d < 0 ? -d : d; n++
+                      if (a > worst) { worst = a; at = $1 }
+                      printf "%s\t%.3f\t%.3f\t%+.3f%%\n", $1, $2, $3, d }
+                 END { printf "matched %d, worst %.3f%% (%s)\n", n, worst, at > "/dev/stderr" }'
+}
+
 # ---- the stages ---------------------------------------------------------------------------
 
 # 2 cores for CalculiX: its element loops read OMP_NUM_THREADS / CCX_NPROC_*, SPOOLES
@@ -89,6 +119,15 @@ paper_stages() {
     # The issue's check: every mode below FMAX, with the inertia (Sturm) count.
     timed modes "$bin/modes" --tsv --fmax "$fmax" -i "$work/wheel.fe3d.mat" || return
     ours_freqs "$work/modes.out" > "$work/ours.freq"
+}
+
+# The rotating 3-D model at 300 km/h, every root below FMAX with its Sturm certificate, and
+# the axi model of the same section as the reference for both the rotating and the rest case.
+campbell_stages() {
+    timed campbell "$bin/campbell" -i "$work/wheel.fe3d.mat" --speed 300 --fmax "$fmax" -v --tsv
+    timed axi_assemble "$bin/assemble" --harmonics 0:10 -i "$work/wheel.mesh.mat" -o "$work/wheel.axi.mat" || return
+    timed axi_modes "$bin/modes" --tsv --fmax "$fmax" -i "$work/wheel.axi.mat"
+    timed axi_campbell "$bin/campbell" --speed 300 --fmax "$fmax" --tsv -i "$work/wheel.axi.mat"
 }
 
 # The ccx run: the deck asks for as many eigenvalues as ours found (plus 6, so the last pair
@@ -114,8 +153,8 @@ paper_tables() {
         echo "DOF $(rows_of "$work/wheel.fe3d.mat" K), nnz(K) $(nnz_of "$work/wheel.fe3d.mat" K) (both triangles)"
         echo
     fi
-    echo "| stage | wall [s] | peak RSS [MB] | issue's target |"
-    echo "|---|---|---|---|"
+    echo "| stage | wall [s] | peak RSS [MB] | load at start | issue's target |"
+    echo "|---|---|---|---|---|"
     row profile2mesh "profile2mesh (345-node Q4 section)"
     row extrude3d "extrude3d --sectors $sectors"
     row assemble "assemble --model fe3d"
@@ -123,14 +162,30 @@ paper_tables() {
         local t m
         t=$(echo "$(wall_s extrude3d) $(wall_s assemble)" | awk '{ print $1 + $2 }')
         m=$(echo "$(rss_mb extrude3d) $(rss_mb assemble)" | awk '{ print ($1 > $2) ? $1 : $2 }')
-        echo "| **extrude3d + assemble** | **$t** | **$m** | < 15 s, < 2048 MB |"
+        echo "| **extrude3d + assemble** | **$t** | **$m** | | < 15 s, < 2048 MB |"
     fi
     row modes "modes --fmax $fmax (with inertia check)" "< 60 s, < 4096 MB"
+    [ -n "${NO_CAMPBELL:-}" ] || row campbell "campbell --speed 300 --fmax $fmax (with inertia check)" "< 300 s, < 8192 MB"
     [ -n "${NO_CCX:-}" ] && return
     row export "extrude3d --sectors $ccx_sectors --export wheel.inp (not part of the total)"
     row ccx "ccx -i wheel (CalculiX $(ccx -v 2>&1 | awk '/Version/ { print $NF }'), SPOOLES + ARPACK)"
     echo
     ccx_comparison
+}
+
+axi_comparison() {
+    [ -n "${NO_CAMPBELL:-}" ] && return
+    echo
+    ok campbell && echo "campbell (3-D, 300 km/h): $(tail -n 1 "$work/campbell.err")"
+    local what
+    for what in modes campbell; do
+        if ok "$what" && ok "axi_$what"; then
+            echo "3-D vs axi (harmonics 0:10), \`$what\`, rigid excluded: $(join_$what "$work/axi_$what.out" "$work/$what.out" \
+                2>&1 > "$work/cmp_$what.tsv") (all matches in cmp_$what.tsv)"
+        else
+            echo "3-D vs axi, \`$what\`: not compared (a stage failed)"
+        fi
+    done
 }
 
 ccx_comparison() {
@@ -164,8 +219,11 @@ main() {
     sectors=${SECTORS:-132} fmax=${FMAX:-5000} ccx_sectors=${CCX_SECTORS:-${SECTORS:-132}} failed=0
     echo "fe3d.sh: tools $bin, files in $work" >&2
     paper_stages
+    if [ -z "${NO_CAMPBELL:-}" ] && [ -s "$work/wheel.fe3d.mat" ]; then campbell_stages; fi
     if [ -z "${NO_CCX:-}" ] && [ -s "$work/wheel.mesh.mat" ]; then ccx_stages; fi
-    paper_tables
+    # not through a pipe: the comparisons set $failed
+    { paper_tables; axi_comparison; } > "$work/tables.md"
+    cat "$work/tables.md"
     exit $failed
 }
 

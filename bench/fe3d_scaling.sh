@@ -8,6 +8,8 @@
 #   extrude3d --sectors). The default gives about 100k, 250k and 500k DOF with elements of
 #   about the same length around as across the section. FMAX (5000 Hz). KEEP=1 keeps the
 #   matrices of every size (they take GBs; by default each size's are removed after use).
+#   MODES_TIMEOUT (900 s) and MODES_MAX_MB (20480): `modes` is stopped (SIGTERM) past either,
+#   and its cell says so; the shared 2-core machine must not be held or run out of memory.
 # Prints a Markdown table; a failed stage is reported as FAILED, later sizes still run, the
 # exit status is then 1.
 set -uo pipefail
@@ -19,7 +21,27 @@ size_stages() {
     timed "$tag.profile2mesh" "$bin/profile2mesh" --order 2 --size "$s" -o "$work/$tag.mesh.mat" || return
     timed "$tag.extrude3d" "$bin/extrude3d" --sectors "$n" -i "$work/$tag.mesh.mat" -o "$work/$tag.solid.mat" || return
     timed "$tag.assemble" "$bin/assemble" --model fe3d -i "$work/$tag.solid.mat" -o "$work/$tag.fe3d.mat" || return
-    timed "$tag.modes" "$bin/modes" --tsv --fmax "$fmax" -i "$work/$tag.fe3d.mat"
+    timed "$tag.modes" bash -c "$(declare -f capped); capped \"\$@\"" capped \
+        "${MODES_TIMEOUT:-900}" "${MODES_MAX_MB:-20480}" "$bin/modes" --tsv --fmax "$fmax" -i "$work/$tag.fe3d.mat"
+}
+
+# capped SECONDS MB CMD...: runs CMD, polls its RSS every second, stops it past either limit
+# (a line on stderr says which; exit 124). Run under `time`, whose peak RSS includes CMD's.
+capped() {
+    local secs=$1 mb=$2 t=0 rss
+    shift 2
+    "$@" &
+    local pid=$!
+    while kill -0 "$pid" 2> /dev/null; do
+        rss=$(awk '/^VmRSS/ { print int($2 / 1024) }' "/proc/$pid/status" 2> /dev/null)
+        if [ "${rss:-0}" -gt "$mb" ] || [ "$t" -ge "$secs" ]; then
+            kill "$pid"; wait "$pid" 2> /dev/null
+            echo "stopped by the bench after $t s at ${rss:-?} MB RSS (limits $secs s, $mb MB)" >&2
+            return 124
+        fi
+        sleep 1; t=$((t + 1))
+    done
+    wait "$pid"
 }
 
 # cell NAME: "wall s / peak MB", or FAILED, or '-' when the stage did not run.

@@ -10,13 +10,14 @@ DenseGyroRoots dense_gyroscopic_roots(const Eigen::MatrixXd& K0, const Eigen::Ma
     const Eigen::Index r = K0.rows();
     if (K0.cols() != r || G.rows() != r || G.cols() != r)
         throw NumericalError("dense gyroscopic problem: K0 and G differ in size");
+    DenseGyroRoots out;
+    if (r == 0) return out;  // an empty basis has no roots (Eigen's solver must not see 0 x 0)
     Eigen::MatrixXd A = Eigen::MatrixXd::Zero(2 * r, 2 * r);
     A.topRightCorner(r, r).setIdentity();
     A.bottomLeftCorner(r, r) = -K0;
     A.bottomRightCorner(r, r) = (-2.0 * Omega) * G;
     Eigen::EigenSolver<Eigen::MatrixXd> es(A, true);
     if (es.info() != Eigen::Success) throw NumericalError("reduced gyroscopic eigenproblem did not converge");
-    DenseGyroRoots out;
     out.omega = std::complex<double>(0, 1) * es.eigenvalues().array();
     out.Z = es.eigenvectors().topRows(r);
     return out;

@@ -136,6 +136,9 @@ double GyroscopicSolver::Impl::real_root_in_full_model(const Eigen::VectorXcd& z
 
 std::vector<GyroRoot> GyroscopicSolver::Impl::reduced_roots(double Omega) const {
     const Eigen::Index q = V.cols();
+    // No mode of this harmonic up to basis_factor x omega_max: nothing in the band (the
+    // Sturm count confirms it), and an empty dense problem must not reach the eigen-solver.
+    if (q == 0) return {};
     // nu z = [[0, I], [K0 / s^2, G / s]] z with omega = s nu, z = (x, nu x),
     // K0 = k + Omega^2 ks, G = 2 Omega gs (the reduced mass is the identity). Scaling by
     // s = omega_max balances the blocks, which the dense eigen-solver needs for accuracy.

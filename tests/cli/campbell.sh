@@ -201,6 +201,11 @@ no_file out.mat
 run_ok "campbell --stiffening paper matrices, fixed frame" -- campbell --fmax 1000 --speed 300 --tsv -i paper.mat
 
 
+# A band so low that some harmonic has no mode even in its basis (h = 3 below 900 Hz): an
+# empty reduced problem, nothing in the band, certified (it used to crash).
+run_ok "campbell --fmax 300: harmonics with an empty basis" -- campbell -v --fmax 300 --speed 0:300:150 --tsv -i axi.mat
+grep -q "12 points (speed x harmonic), .* 12 certified by Sturm count" run.err && pass || fail "empty basis: not all certified: $(cat run.err)"
+
 # ---- the 3-D model (fe3d) --------------------------------------------------------------------
 # A coarse revolved wheel: the same table, every speed certified, and the 3-D branches next
 # to the axi ones of the same section (H8 on 24 sectors: a few per cent, growing with h).
