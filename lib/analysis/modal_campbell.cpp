@@ -29,24 +29,6 @@ struct Point {
     bool certified = false;
 };
 
-// Phase and scale as the 3-D solver's roots: the largest entry of x = Phi z real
-// positive, z^H z = x^H M x = 1.
-void normalise(Eigen::VectorXcd& z, const Eigen::MatrixXd& Phi) {
-    const Eigen::VectorXcd x = Phi * z;
-    Eigen::Index imax = 0;
-    double amax = -1;
-    for (Eigen::Index i = 0; i < x.size(); ++i) {
-        const double a = std::abs(x[i]);
-        if (a > amax * (1.0 + 1e-9)) {
-            amax = a;
-            imax = i;
-        }
-    }
-    if (amax > 0) z *= std::conj(x[imax]) / amax;
-    const double nz = z.norm();
-    if (nz > 0) z /= nz;
-}
-
 // First-order error estimate from the reduced residual, ||r|| ||z|| / |z^H P'(omega) z|.
 double estimate(const Eigen::MatrixXd& K0, const Eigen::MatrixXd& G, double Omega, Cplx omega, const Eigen::VectorXcd& z) {
     const Cplx i(0, 1);
@@ -59,11 +41,7 @@ double estimate(const Eigen::MatrixXd& K0, const Eigen::MatrixXd& G, double Omeg
 
 Point solve_point(const models::ModalMatrices& m, double Omega, double wmax, double rel_tol, bool ks_symmetric) {
     const Eigen::MatrixXd K0 = m.K + (Omega * Omega) * m.Ks;
-    // omega = s nu balances the companion form (|K0| / s^2 ~ |I|): unscaled, the
-    // basis' highest modes (|K0| ~ 1e12) cost the lowest roots ~1e-6 of their accuracy.
-    const double s = std::sqrt(std::max(K0.diagonal().cwiseAbs().maxCoeff(), 1.0));
-    solve::DenseGyroRoots d = solve::dense_gyroscopic_roots(K0 / (s * s), m.G, Omega / s);
-    d.omega *= s;
+    solve::DenseGyroRoots d = solve::dense_gyroscopic_roots(K0, m.G, Omega);
     const Eigen::VectorXcd& omega = d.omega;
     const Eigen::Index nr = omega.size();
     std::vector<Eigen::Index> in_band, zeros, positive;
@@ -84,7 +62,6 @@ Point solve_point(const models::ModalMatrices& m, double Omega, double wmax, dou
             Root r;
             r.omega = 0.0;
             r.z = es.eigenvectors().col(static_cast<Eigen::Index>(j)).cast<Cplx>();
-            normalise(r.z, m.Phi);
             r.error = estimate(K0, m.G, Omega, 0.0, r.z);
             p.roots.push_back(std::move(r));
         }
@@ -93,8 +70,7 @@ Point solve_point(const models::ModalMatrices& m, double Omega, double wmax, dou
     for (Eigen::Index k : positive) {
         Root r;
         r.omega = omega[k];
-        r.z = d.Z.col(k);
-        normalise(r.z, m.Phi);
+        r.z = d.Z.col(k);  // its scale does not matter to the estimate nor to the Rayleigh root
         double gap = std::numeric_limits<double>::infinity();
         for (Eigen::Index j = 0; j < nr; ++j)
             if (j != k) gap = std::min(gap, std::abs(omega[j] - omega[k]));
@@ -140,48 +116,68 @@ CampbellResult campbell_modal(const models::ModalMatrices& m, const CampbellSpec
     const double wmax = units::hz_to_rad(spec.fmax_hz);
     const bool ks_symmetric = (m.Ks - m.Ks.transpose()).cwiseAbs().maxCoeff() <= 1e-12 * m.Ks.cwiseAbs().maxCoeff();
     const int ns = static_cast<int>(spec.Omega.size());
+    const SolidModeLabeller labeller(m.mesh);
     std::vector<Point> pts(ns);
-    parallel_for(ns, spec.threads, [&](int s, int) { pts[s] = solve_point(m, spec.Omega[s], wmax, spec.rel_tol, ks_symmetric); });
+    std::vector<std::vector<CampbellRoot>> labelled(ns);
+    // Each speed is one task: its roots, then their 3-D shapes Phi Z in one product (a
+    // pass over Phi for all roots rather than one per root), phase, scale and labels.
+    parallel_for(ns, spec.threads, [&](int s, int) {
+        pts[s] = solve_point(m, spec.Omega[s], wmax, spec.rel_tol, ks_symmetric);
+        std::vector<Root>& roots = pts[s].roots;
+        const Eigen::Index nr = static_cast<Eigen::Index>(roots.size()), k = m.size();
+        Eigen::MatrixXd Zr(k, nr), Zi(k, nr);
+        for (Eigen::Index j = 0; j < nr; ++j) {
+            Zr.col(j) = roots[j].z.real();
+            Zi.col(j) = roots[j].z.imag();
+        }
+        Eigen::MatrixXd Xr = m.Phi * Zr, Xi = m.Phi * Zi;
+        for (Eigen::Index j = 0; j < nr; ++j) {
+            Root& gr = roots[j];
+            // Phase and scale as the 3-D solver's roots: the largest entry of x real
+            // positive, z^H z = x^H M x = 1.
+            Eigen::Index imax = 0;
+            double amax = -1;
+            for (Eigen::Index i = 0; i < Xr.rows(); ++i) {
+                const double a = std::hypot(Xr(i, j), Xi(i, j));
+                if (a > amax * (1.0 + 1e-9)) {
+                    amax = a;
+                    imax = i;
+                }
+            }
+            Cplx c = amax > 0 ? std::conj(Cplx(Xr(imax, j), Xi(imax, j))) / amax : Cplx(1.0);
+            const double nz = (gr.z * c).norm();
+            if (nz > 0) c /= nz;
+            gr.z *= c;
+            const Eigen::VectorXd xr = c.real() * Xr.col(j) - c.imag() * Xi.col(j);
+            const Eigen::VectorXd xi = c.imag() * Xr.col(j) + c.real() * Xi.col(j);
+            CampbellRoot r;
+            r.speed = s;
+            const double f = units::rad_to_hz(std::abs(gr.omega.real()));
+            SolidModeLabel lab = labeller.label(xr, xi, f, kRigidHz);
+            r.h = std::abs(lab.h);
+            r.label = lab.label;
+            // A wave along +theta travels with the rotation (Omega > 0 about +z).
+            r.direction = (r.h == 0 || f < kRigidHz) ? kStanding : (lab.h > 0 ? kForward : kBackward);
+            r.omega = r.direction == kBackward ? -std::conj(gr.omega) : gr.omega;
+            r.error_hz = units::rad_to_hz(gr.error);
+            if (spec.keep_vectors) {
+                r.x = gr.z.real();
+                r.xi = gr.z.imag();
+            }
+            labelled[s].push_back(std::move(r));
+        }
+        roots.clear();
+    });
 
-    SolidModeLabeller labeller(m.mesh);
     CampbellResult out;
     out.frame = spec.frame;
     out.fmax_hz = spec.fmax_hz;
     out.Omega = spec.Omega;
     out.speed_kmh = spec.speed_kmh;
-    // Labelling needs the 3-D shapes: by root in parallel, results stored by index.
-    struct Job {
-        int s;
-        size_t k;
-    };
-    std::vector<Job> jobs;
-    for (int s = 0; s < ns; ++s)
-        for (size_t k = 0; k < pts[s].roots.size(); ++k) jobs.push_back({s, k});
-    std::vector<CampbellRoot> labelled(jobs.size());
-    parallel_for(static_cast<int>(jobs.size()), spec.threads, [&](int j, int) {
-        const Root& gr = pts[jobs[j].s].roots[jobs[j].k];
-        CampbellRoot& r = labelled[j];
-        r.speed = jobs[j].s;
-        const double f = units::rad_to_hz(std::abs(gr.omega.real()));
-        const Eigen::VectorXcd x = m.Phi * gr.z;
-        SolidModeLabel lab = labeller.label(x.real(), x.imag(), f, kRigidHz);
-        r.h = std::abs(lab.h);
-        r.label = lab.label;
-        // A wave along +theta travels with the rotation (Omega > 0 about +z).
-        r.direction = (r.h == 0 || f < kRigidHz) ? kStanding : (lab.h > 0 ? kForward : kBackward);
-        r.omega = r.direction == kBackward ? -std::conj(gr.omega) : gr.omega;
-        r.error_hz = units::rad_to_hz(gr.error);
-        if (spec.keep_vectors) {
-            r.x = gr.z.real();
-            r.xi = gr.z.imag();
-        }
-    });
-    size_t j = 0;
     for (int s = 0; s < ns; ++s) {
         ++out.points;
         out.certified_points += pts[s].certified ? 1 : 0;
-        std::vector<CampbellRoot> roots;
-        for (size_t k = 0; k < pts[s].roots.size(); ++k) roots.push_back(std::move(labelled[j++]));
+        std::vector<CampbellRoot>& roots = labelled[s];
         // Same order as Models 1 and 3: by h, then signed frequency.
         std::stable_sort(roots.begin(), roots.end(), [](const CampbellRoot& a, const CampbellRoot& b) {
             if (a.h != b.h) return a.h < b.h;

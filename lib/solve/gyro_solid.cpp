@@ -54,7 +54,7 @@ Eigen::MatrixXd orthonormal_complement(const Eigen::MatrixXd& V, Eigen::MatrixXd
     for (int pass = 0; pass < 2; ++pass)
         if (V.cols() > 0) W -= V * inner(V, times(M, W, threads), threads);
     Eigen::MatrixXd C = inner(W, times(M, W, threads), threads);
-    C = 0.5 * (C + C.transpose());
+    C = (0.5 * (C + C.transpose())).eval();  // eval: the right side reads C
     Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> es(C);
     const double top = es.eigenvalues().size() ? es.eigenvalues().maxCoeff() : 0.0;
     std::vector<Eigen::Index> keep;
@@ -95,9 +95,9 @@ void extend(Reduced& red, const Eigen::MatrixXd& W, const SolidGyroMatrices& m, 
         grow(red.Gr, *m.G, -1);
         grow(red.Ksr, *m.Ks, ks_symmetric ? 1 : 0);
     }
-    red.Kr = 0.5 * (red.Kr + red.Kr.transpose());
-    red.Gr = 0.5 * (red.Gr - red.Gr.transpose());
-    if (ks_symmetric) red.Ksr = 0.5 * (red.Ksr + red.Ksr.transpose());
+    red.Kr = (0.5 * (red.Kr + red.Kr.transpose())).eval();  // eval: no aliasing with the transpose
+    red.Gr = (0.5 * (red.Gr - red.Gr.transpose())).eval();
+    if (ks_symmetric) red.Ksr = (0.5 * (red.Ksr + red.Ksr.transpose())).eval();
     Eigen::MatrixXd V1(red.V.rows() ? red.V.rows() : W.rows(), m1);
     if (m0) V1.leftCols(m0) = red.V;
     V1.rightCols(p) = W;

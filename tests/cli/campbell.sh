@@ -174,7 +174,7 @@ campbell --fmax 3000 --speed 0:300:150 --threads 2 --tsv < axi.mat > th2.tsv 2> 
 same_bytes th1.tsv th2.tsv "campbell --tsv, --threads 1 vs 2"
 
 # ---- bad input -------------------------------------------------------------------------
-bad_container_inputs campbell "axi-matrices or fe3d-matrices container" mesh.mat axi.mat --fmax 1000 --speed 0
+bad_container_inputs campbell "axi-matrices, fe3d-matrices or modal-matrices container" mesh.mat axi.mat --fmax 1000 --speed 0
 E='^campbell: error: '
 for bad in "--fmax -5@--fmax: -5 is out of range" "--fmax abc@--fmax: expected a number, got 'abc'" \
     "--speed 300:0:5@--speed: the stop is below the start" "--speed 0:300:0@--speed: the step must be positive" \

@@ -7,6 +7,8 @@
 #include "models/axi_matrices.hpp"
 #include "mesh/solid_mesh.hpp"
 #include "models/fe3d_assembly.hpp"
+#include "models/modal_assembly.hpp"
+#include "cli/ranges.hpp"
 
 #include <chrono>
 #include <cmath>
@@ -34,7 +36,8 @@ int main(int argc, char** argv) {
     spec.purpose = "build the Eulerian matrices of a rotating wheel from its section mesh";
     spec.synopsis =
         "assemble [--model axi] [--harmonics A:B|LIST] [--stiffening prestress|paper|none]\n"
-        "         [--kinematics exact|paper] [--E PA] [--nu X] [--rho KG_M3] [-i MESH] [-o FILE]";
+        "         [--kinematics exact|paper] [--E PA] [--nu X] [--rho KG_M3] [-i MESH] [-o FILE]\n"
+        "assemble --model modal --basis MODES [--basis-fmax HZ | --basis-modes LIST] [-i FE3D] [-o FILE]";
     spec.description =
         "  Reads a section-mesh container (profile2mesh) and writes an axi-matrices container:\n"
         "  per Fourier harmonic h the blocks of (K_h + Omega^2 Ks_h + 2 Omega omega Gs_h\n"
@@ -59,9 +62,19 @@ int main(int argc, char** argv) {
         "  Nodes on the axis (r = 0) need regularity conditions that are not implemented yet:\n"
         "  such meshes are refused. Full Gauss integration (2x2 Q4, 3x3 Q8). Harmonics are\n"
         "  assembled in parallel (--threads); the bytes do not depend on the thread count.\n"
-        "  -v prints DOFs, harmonics and times.";
+        "  -v prints DOFs, harmonics and times.\n"
+        "\n"
+        "  --model modal (Model 2, eq. 29-33): -i/stdin is then an fe3d-matrices container and\n"
+        "  --basis FILE a modes container of the same matrices (modes -i FE3D); every matrix is\n"
+        "  projected, Phi^T A Phi (M = I, K = diag(omega^2), G skew), on the modes below\n"
+        "  --basis-fmax (default: every mode of the file) or the listed --basis-modes (1-based,\n"
+        "  a degenerate pair must be taken whole). The stiffening is that of the fe3d matrices.\n"
+        "  Accuracy needs modes well above the band of interest (2-3 x fmax).";
     spec.options = {
-        {"model", 0, "axi", "model: axi (axisymmetric harmonics, section-mesh input) or fe3d (3-D solid, solid-mesh input from extrude3d); modal is planned", "axi"},
+        {"model", 0, "axi", "model: axi (axisymmetric harmonics, section-mesh input), fe3d (3-D solid, solid-mesh input from extrude3d) or modal (fe3d matrices input, reduced on --basis)", "axi"},
+        {"basis", 0, "FILE", "modal: the modes container (of the fe3d input) to reduce on", ""},
+        {"basis-fmax", 0, "HZ", "modal: the basis modes below HZ", "all modes of --basis"},
+        {"basis-modes", 0, "LIST", "modal: the basis modes by number, e.g. 1:6,7,8,12", ""},
         {"harmonics", 0, "A:B|LIST", "harmonics h to build: a range A:B or a list 0,2,5 (0..200)", "0:10"},
         {"stiffening", 0, "NAME", "Omega^2 stiffening: prestress, paper or none", "prestress"},
         {"kinematics", 0, "NAME", "theta-derivative: exact or paper", "exact"},
@@ -74,6 +87,9 @@ int main(int argc, char** argv) {
         {"profile2mesh | assemble --harmonics 0:4 -v | matinfo", "harmonics 0..4, with sizes and times"},
         {"profile2mesh --order 2 | assemble --harmonics 0,2,5 --stiffening paper --kinematics paper -o paper.axi.mat",
          "Q8 mesh, the paper's literal equations, three harmonics"},
+        {"profile2mesh --size 40 | extrude3d --sectors 24 | assemble --model fe3d | tee w.fe3d.mat | modes --fmax 8000 > w.modes.mat && "
+         "assemble --model modal --basis w.modes.mat --basis-fmax 6000 -i w.fe3d.mat -v | matinfo",
+         "Model 2: a coarse 3-D wheel reduced on its modes below 6 kHz"},
     };
     spec.reads_input = true;
     return ew::cli::run(argc, argv, spec, [](ew::cli::Context& ctx) {
@@ -84,8 +100,51 @@ int main(int argc, char** argv) {
             throw ew::UsageError("--kinematics paper does not apply to --model fe3d (Cartesian components are exact)");
         if (model == "fe3d" && a.given("harmonics"))
             throw ew::UsageError("--harmonics does not apply to --model fe3d (it has no Fourier harmonics)");
-        if (model == "modal")
-            throw ew::UsageError("not implemented yet: --model modal is planned (it reduces --model fe3d)");
+        if (model != "modal")
+            for (const char* o : {"basis", "basis-fmax", "basis-modes"})
+                if (a.given(o)) throw ew::UsageError(std::string("--") + o + " applies to --model modal only");
+        if (model == "modal") {
+            for (const char* o : {"harmonics", "stiffening", "kinematics", "E", "nu", "rho"})
+                if (a.given(o))
+                    throw ew::UsageError(std::string("--") + o +
+                                         " does not apply to --model modal (it reduces the fe3d matrices as they are)");
+            if (!a.given("basis")) throw ew::UsageError("--model modal needs --basis FILE (a modes container of the fe3d matrices)");
+            if (a.given("basis-fmax") && a.given("basis-modes")) throw ew::UsageError("give --basis-fmax or --basis-modes, not both");
+            const double bfmax = a.given("basis-fmax") ? a.real("basis-fmax", 1e-3, 1e7) : 0.0;
+            std::vector<int> listed;
+            if (a.given("basis-modes")) listed = ew::cli::parse_int_list(a.str("basis-modes"), "basis-modes", 1, 100000000);
+            const auto t0 = Clock::now();
+            const ew::io::MatFile in = ctx.read_container();
+            if (in.has("kind") && std::holds_alternative<std::string>(in.get("kind")) && in.text("kind") == "modes")
+                throw ew::DataError("--model modal reads the fe3d-matrices on " + ctx.input_name() +
+                                    " and the modes from --basis; got a modes container on " + ctx.input_name());
+            ew::io::expect_kind(in, "fe3d-matrices", ctx.input_name());
+            const std::string bname = a.str("basis");
+            const ew::io::MatFile bf = ctx.read_container_file(bname);
+            const ew::models::ModalBasis basis = ew::models::get_modal_basis(bf, bname);
+            const ew::models::Fe3dMatrices fm = ew::models::get_fe3d_matrices(in);
+            const std::vector<int> sel = a.given("basis-modes") ? ew::models::select_listed(basis, listed)
+                                         : a.given("basis-fmax") ? ew::models::select_below(basis, bfmax)
+                                                                 : ew::models::select_below(basis, INFINITY);
+            if (sel.empty())
+                throw ew::UsageError("--basis-fmax " + a.str("basis-fmax") + ": no mode of " + bname + " below it");
+            const auto t1 = Clock::now();
+            const ew::models::ModalMatrices mm = ew::models::assemble_modal(fm, basis, sel, ctx.threads());
+            const auto t2 = Clock::now();
+            ew::io::MatFile out = ew::io::make_container(
+                "modal-matrices", "SI: kg, s, Hz; modal coordinates z of mass-normalised modes (q = Phi z)",
+                ctx.provenance(), &in);
+            ew::models::put_modal_matrices(out, mm);
+            auto ms = [](Clock::duration d) { return fmt(std::chrono::duration<double, std::milli>(d).count(), "%.1f"); };
+            ctx.detail(std::to_string(mm.size()) + " basis modes of " + std::to_string(basis.modes.size()) + " in " + bname +
+                       " (" + fmt(mm.modes.front().freq_hz, "%.1f") + " .. " + fmt(mm.modes.back().freq_hz, "%.1f") +
+                       " Hz), " + std::to_string(fm.M.rows()) + " DOF; stiffening " +
+                       ew::models::to_string(mm.stiffening));
+            ctx.detail("read " + ms(t1 - t0) + " ms, projected " + ms(t2 - t1) + " ms on " +
+                       std::to_string(ctx.threads()) + " thread(s)");
+            ctx.write_container(out);
+            return;
+        }
         const std::vector<int> harmonics = ew::models::parse_harmonics(a.str("harmonics"));
         const auto stiffening = ew::models::parse_stiffening(a.choice("stiffening", {"prestress", "paper", "none"}));
         const auto kinematics = ew::models::parse_kinematics(a.choice("kinematics", {"exact", "paper"}));

@@ -1,5 +1,6 @@
 // campbell: frequencies of the rotating wheel over a range of speeds.
 #include "analysis/campbell.hpp"
+#include "analysis/modal_campbell.hpp"
 #include "analysis/solid_campbell.hpp"
 #include "cli/ranges.hpp"
 #include "cli/tool.hpp"
@@ -7,6 +8,7 @@
 #include "core/units.hpp"
 #include "io/container.hpp"
 #include "models/axi_matrices.hpp"
+#include "models/modal_matrices.hpp"
 
 #include <chrono>
 #include <optional>
@@ -34,7 +36,11 @@ int main(int argc, char** argv) {
         "  root is checked in the full model (roots above 1e-6 relative get residual-correction\n"
         "  vectors and are solved again), and the inertia of P(omega_max) (an LDL^T twice the model's\n"
         "  size, about a minute at the paper's size) certifies each speed unless --no-sturm.\n"
-        "  Give the speeds explicitly for fe3d.";
+        "  Give the speeds explicitly for fe3d.\n"
+        "  modal matrices (Model 2, assemble --model modal): the whole reduced problem is solved\n"
+        "  densely at each speed (speeds in parallel), each root's 3-D shape Phi z labelled as for\n"
+        "  fe3d; the container's X/Xi are the modal coordinates z. The accuracy is the basis'\n"
+        "  (modes well above fmax); the Sturm count checks the dense solve. Fixed frame only.";
     spec.options = {
         {"speed", 0, "A:B:STEP", "vehicle speeds [km/h]", "0:300:5"},
         {"omega", 0, "A:B:STEP", "wheel angular speeds [rad/s] instead of --speed", ""},
@@ -55,6 +61,9 @@ int main(int argc, char** argv) {
          "rotating-frame frequencies of the 2-diameter modes"},
         {"profile2mesh --size 40 | extrude3d --sectors 24 | assemble --model fe3d | campbell --speed 300 --fmax 2000 --tsv",
          "the 3-D model at 300 km/h (coarse, for a quick look)"},
+        {"profile2mesh --size 40 | extrude3d --sectors 24 | assemble --model fe3d | tee w.fe3d.mat | modes --fmax 8000 > w.modes.mat && "
+         "assemble --model modal --basis w.modes.mat -i w.fe3d.mat | campbell --speed 0:300:100 --fmax 3000 --tsv",
+         "Model 2: the 3-D model reduced on its modes below 8 kHz"},
     };
     return cli::run(argc, argv, spec, [&](cli::Context& ctx) {
         const auto& a = ctx.args();
@@ -74,8 +83,15 @@ int main(int argc, char** argv) {
             if (v < 0) throw UsageError("speeds must be >= 0 (the sense of rotation is fixed: +z)");
 
         io::MatFile in = ctx.read_container();
-        const bool fe3d = io::expect_kind_of(in, {"axi-matrices", "fe3d-matrices"}, ctx.input_name()) == "fe3d-matrices";
+        const std::string kind = io::expect_kind_of(in, {"axi-matrices", "fe3d-matrices", "modal-matrices"}, ctx.input_name());
+        const bool fe3d = kind == "fe3d-matrices", modal = kind == "modal-matrices";
         if (fe3d && a.flag("table")) throw UsageError("--table: the paper's Table 1 layout is made from the axi model");
+        if (modal && a.flag("table")) throw UsageError("--table: the paper's Table 1 layout is made from the axi model");
+        if (modal && frame == "rotating")
+            throw UsageError("--frame rotating: the modal model is solved in the fixed (Eulerian) frame only");
+        if (modal && a.flag("full")) throw UsageError("--full applies to axi matrices only (the modal model is solved whole)");
+        if (modal && a.given("basis-factor"))
+            throw UsageError("--basis-factor does not apply to modal matrices (their basis was chosen by assemble --model modal)");
         if (fe3d && !a.given("speed") && !a.given("omega"))
             throw UsageError("fe3d: give --speed or --omega (each 3-D speed costs about a minute at the paper's size)");
         if (!fe3d && a.flag("no-sturm")) throw UsageError("--no-sturm applies to fe3d matrices only");
@@ -91,15 +107,19 @@ int main(int argc, char** argv) {
 
         std::optional<models::AxiMatrices> axi;
         std::optional<models::Fe3dMatrices> solid;
+        std::optional<models::ModalMatrices> reduced;
         double R0 = 0;
-        if (fe3d) {
+        if (modal) {
+            reduced = models::get_modal_matrices(in);
+            R0 = reduced->mesh.R0;
+        } else if (fe3d) {
             solid = models::get_fe3d_matrices(in);
             R0 = solid->mesh.R0;
         } else {
             axi = models::get_axi_matrices(in);
             R0 = axi->mesh.R0;
         }
-        io::MatFile out = io::make_container("campbell", fe3d ? "SI: rad/s, Hz, km/h; X + i Xi Cartesian" : "SI: rad/s, Hz, km/h; X real form",
+        io::MatFile out = io::make_container("campbell", modal ? "SI: rad/s, Hz, km/h; X + i Xi modal coordinates (x = Phi z)" : fe3d ? "SI: rad/s, Hz, km/h; X + i Xi Cartesian" : "SI: rad/s, Hz, km/h; X real form",
                                              ctx.provenance(), &in);
         in = io::MatFile();  // its matrices are in axi/solid now
 
@@ -114,7 +134,9 @@ int main(int argc, char** argv) {
         auto t0 = std::chrono::steady_clock::now();
         analysis::SolidCampbellOptions so;
         so.sturm = !a.flag("no-sturm");
-        analysis::CampbellResult r = fe3d ? analysis::campbell_solid(*solid, cs, so) : analysis::campbell_axi(*axi, cs);
+        analysis::CampbellResult r = modal  ? analysis::campbell_modal(*reduced, cs)
+                                     : fe3d ? analysis::campbell_solid(*solid, cs, so)
+                                            : analysis::campbell_axi(*axi, cs);
         double dt = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
         char msg[200];
         std::snprintf(msg, sizeof msg,
@@ -124,10 +146,13 @@ int main(int argc, char** argv) {
                              "solver; %d roots refined by Newton iteration",
                       r.points, r.roots.size(), dt, r.certified_points, fe3d ? r.refined_roots : r.full_solver_points,
                       r.refined_roots);
+        if (modal)
+            std::snprintf(msg, sizeof msg, "%d speeds, %zu roots, %.3f s on a basis of %lld modes; %d certified by Sturm count",
+                          r.points, r.roots.size(), dt, static_cast<long long>(reduced->size()), r.certified_points);
         ctx.detail(msg);
-        const models::Stiffening stiff = fe3d ? solid->stiffening : axi->stiffening;
+        const models::Stiffening stiff = modal ? reduced->stiffening : fe3d ? solid->stiffening : axi->stiffening;
         if (r.certified_points < r.points && stiff != models::Stiffening::Paper && !a.flag("no-sturm")) {
-            if (fe3d)
+            if (fe3d && !modal)
                 throw NumericalError(std::to_string(r.points - r.certified_points) +
                                      " speeds failed the Sturm count (a root in the band is missing): raise --basis-factor");
             ctx.warn(std::to_string(r.points - r.certified_points) + " points could not be certified by the Sturm count");
@@ -137,7 +162,9 @@ int main(int argc, char** argv) {
         } else if (a.flag("tsv")) {
             ctx.write_text(analysis::campbell_tsv(r));
         } else {
-            if (fe3d)
+            if (modal)
+                analysis::put_modal_campbell(out, r, *reduced);
+            else if (fe3d)
                 analysis::put_solid_campbell(out, r, *solid);
             else
                 analysis::put_campbell(out, r, *axi);
