@@ -38,6 +38,15 @@ FrameMatrices frame_matrices(const models::AxiMatrices& m, int h, Frame frame) {
 
 }  // namespace
 
+CampbellResult empty_campbell(const CampbellSpec& spec) {
+    CampbellResult out;
+    out.frame = spec.frame;
+    out.fmax_hz = spec.fmax_hz;
+    out.Omega = spec.Omega;
+    out.speed_kmh = spec.speed_kmh;
+    return out;
+}
+
 CampbellResult campbell_axi(const models::AxiMatrices& m, const CampbellSpec& spec) {
     std::vector<int> hs;
     for (const auto& [h, blocks] : m.harmonic) hs.push_back(h);
@@ -70,11 +79,7 @@ CampbellResult campbell_axi(const models::AxiMatrices& m, const CampbellSpec& sp
                                      : solvers[i]->solve(spec.Omega[s], ws[worker][i]);
     });
 
-    CampbellResult out;
-    out.frame = spec.frame;
-    out.fmax_hz = spec.fmax_hz;
-    out.Omega = spec.Omega;
-    out.speed_kmh = spec.speed_kmh;
+    CampbellResult out = empty_campbell(spec);
     for (int s = 0; s < ns; ++s)
         for (int i = 0; i < nh; ++i) {
             const int h = hs[i];

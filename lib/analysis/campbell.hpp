@@ -55,6 +55,9 @@ struct CampbellResult {
 
 CampbellResult campbell_axi(const models::AxiMatrices& m, const CampbellSpec& spec);
 
+// A result with the frame, band and speeds of `spec` and no roots yet (every model's start).
+CampbellResult empty_campbell(const CampbellSpec& spec);
+
 void put_campbell(io::MatFile& f, const CampbellResult& r, const models::AxiMatrices& m);
 // The model-independent part of the container (frame, speeds, root_* columns), and the
 // mode shapes as columns (n x 0 if some root has none): for the models' put_* functions.

@@ -1,4 +1,5 @@
 #include "analysis/modal_campbell.hpp"
+#include "analysis/solid_campbell.hpp"
 
 #include "analysis/axi_modes.hpp"
 #include "analysis/solid_mode_labels.hpp"
@@ -150,15 +151,7 @@ CampbellResult campbell_modal(const models::ModalMatrices& m, const CampbellSpec
             gr.z *= c;
             const Eigen::VectorXd xr = c.real() * Xr.col(j) - c.imag() * Xi.col(j);
             const Eigen::VectorXd xi = c.imag() * Xr.col(j) + c.real() * Xi.col(j);
-            CampbellRoot r;
-            r.speed = s;
-            const double f = units::rad_to_hz(std::abs(gr.omega.real()));
-            SolidModeLabel lab = labeller.label(xr, xi, f, kRigidHz);
-            r.h = std::abs(lab.h);
-            r.label = lab.label;
-            // A wave along +theta travels with the rotation (Omega > 0 about +z).
-            r.direction = (r.h == 0 || f < kRigidHz) ? kStanding : (lab.h > 0 ? kForward : kBackward);
-            r.omega = r.direction == kBackward ? -std::conj(gr.omega) : gr.omega;
+            CampbellRoot r = label_solid_root(s, gr.omega, xr, xi, labeller);
             r.error_hz = units::rad_to_hz(gr.error);
             if (spec.keep_vectors) {
                 r.x = gr.z.real();
@@ -169,20 +162,12 @@ CampbellResult campbell_modal(const models::ModalMatrices& m, const CampbellSpec
         roots.clear();
     });
 
-    CampbellResult out;
-    out.frame = spec.frame;
-    out.fmax_hz = spec.fmax_hz;
-    out.Omega = spec.Omega;
-    out.speed_kmh = spec.speed_kmh;
+    CampbellResult out = empty_campbell(spec);
     for (int s = 0; s < ns; ++s) {
         ++out.points;
         out.certified_points += pts[s].certified ? 1 : 0;
         std::vector<CampbellRoot>& roots = labelled[s];
-        // Same order as Models 1 and 3: by h, then signed frequency.
-        std::stable_sort(roots.begin(), roots.end(), [](const CampbellRoot& a, const CampbellRoot& b) {
-            if (a.h != b.h) return a.h < b.h;
-            return a.omega.real() < b.omega.real();
-        });
+        sort_campbell_point(roots);
         for (auto& r : roots) out.roots.push_back(std::move(r));
     }
     return out;

@@ -7,9 +7,31 @@
 #include "core/units.hpp"
 #include "solve/gyro_solid.hpp"
 
+#include <algorithm>
 #include <cmath>
 
 namespace ew::analysis {
+
+CampbellRoot label_solid_root(int speed, std::complex<double> omega, const Eigen::VectorXd& xr,
+                              const Eigen::VectorXd& xi, const SolidModeLabeller& labeller) {
+    CampbellRoot r;
+    r.speed = speed;
+    const double f = units::rad_to_hz(std::abs(omega.real()));
+    SolidModeLabel lab = labeller.label(xr, xi, f, kRigidHz);
+    r.h = std::abs(lab.h);
+    r.label = lab.label;
+    // A wave along +theta travels with the rotation (Omega > 0 about +z).
+    r.direction = (r.h == 0 || f < kRigidHz) ? kStanding : (lab.h > 0 ? kForward : kBackward);
+    r.omega = r.direction == kBackward ? -std::conj(omega) : omega;
+    return r;
+}
+
+void sort_campbell_point(std::vector<CampbellRoot>& roots) {
+    std::stable_sort(roots.begin(), roots.end(), [](const CampbellRoot& a, const CampbellRoot& b) {
+        if (a.h != b.h) return a.h < b.h;
+        return a.omega.real() < b.omega.real();
+    });
+}
 
 CampbellResult campbell_solid(const models::Fe3dMatrices& m, const CampbellSpec& spec,
                               const SolidCampbellOptions& options) {
@@ -30,11 +52,7 @@ CampbellResult campbell_solid(const models::Fe3dMatrices& m, const CampbellSpec&
     parallel_for(ns, spec.threads, [&](int s, int) { sol[s] = solver.solve(spec.Omega[s]); });
 
     SolidModeLabeller labeller(m.mesh);
-    CampbellResult out;
-    out.frame = spec.frame;
-    out.fmax_hz = spec.fmax_hz;
-    out.Omega = spec.Omega;
-    out.speed_kmh = spec.speed_kmh;
+    CampbellResult out = empty_campbell(spec);
     for (int s = 0; s < ns; ++s) {
         solve::SolidGyroSolution& g = sol[s];
         ++out.points;
@@ -42,16 +60,8 @@ CampbellResult campbell_solid(const models::Fe3dMatrices& m, const CampbellSpec&
         out.refined_roots += g.enriched;
         std::vector<CampbellRoot> roots;
         for (auto& gr : g.roots) {
-            CampbellRoot r;
-            r.speed = s;
-            const double f = units::rad_to_hz(std::abs(gr.omega.real()));
             Eigen::VectorXd xr = gr.x.real(), xi = gr.x.imag();
-            SolidModeLabel lab = labeller.label(xr, xi, f, kRigidHz);
-            r.h = std::abs(lab.h);
-            r.label = lab.label;
-            // A wave along +theta travels with the rotation (Omega > 0 about +z).
-            r.direction = (r.h == 0 || f < kRigidHz) ? kStanding : (lab.h > 0 ? kForward : kBackward);
-            r.omega = r.direction == kBackward ? -std::conj(gr.omega) : gr.omega;
+            CampbellRoot r = label_solid_root(s, gr.omega, xr, xi, labeller);
             r.error_hz = units::rad_to_hz(gr.error_estimate);
             if (spec.keep_vectors) {
                 r.x = std::move(xr);
@@ -59,11 +69,7 @@ CampbellResult campbell_solid(const models::Fe3dMatrices& m, const CampbellSpec&
             }
             roots.push_back(std::move(r));
         }
-        // Same order as Model 3: by h, then signed frequency.
-        std::stable_sort(roots.begin(), roots.end(), [](const CampbellRoot& a, const CampbellRoot& b) {
-            if (a.h != b.h) return a.h < b.h;
-            return a.omega.real() < b.omega.real();
-        });
+        sort_campbell_point(roots);
         for (auto& r : roots) out.roots.push_back(std::move(r));
     }
     return out;

@@ -7,6 +7,7 @@
 // rotation, +theta), < 0 for a backward one; freq_hz = |omega|.
 #pragma once
 #include "analysis/campbell.hpp"
+#include "analysis/solid_mode_labels.hpp"
 #include "models/fe3d_matrices.hpp"
 
 namespace ew::analysis {
@@ -20,6 +21,15 @@ CampbellResult campbell_solid(const models::Fe3dMatrices& m, const CampbellSpec&
 
 // As put_campbell, model 'fe3d': X and Xi (real and imaginary parts of the shapes), M,
 // mesh_* (the solid mesh). mactrack does not read it yet.
+// A root of a 3-D shape x = xr + i xi (fixed frame, q = x e^{-i omega t}, Re omega >= 0),
+// named from its shape: h, family, nc; direction from the way its wave travels; omega
+// signed by direction. Shared by Models 1 and 2.
+CampbellRoot label_solid_root(int speed, std::complex<double> omega, const Eigen::VectorXd& xr,
+                              const Eigen::VectorXd& xi, const SolidModeLabeller& labeller);
+
+// The order of every model's roots at one speed: by h, then signed frequency.
+void sort_campbell_point(std::vector<CampbellRoot>& roots);
+
 void put_solid_campbell(io::MatFile& f, const CampbellResult& r, const models::Fe3dMatrices& m);
 
 }  // namespace ew::analysis
