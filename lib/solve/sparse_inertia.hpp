@@ -4,8 +4,9 @@
 //
 // MUMPS (sequential, Debian libmumps-seq) is used because CHOLMOD's fast (supernodal,
 // BLAS-3) factorisation is Cholesky only, and its simplicial LDL^T, like Eigen's, is too
-// slow at 3-D sizes: at 136,620 DOF, Eigen SimplicialLDLT takes over 160 s where MUMPS'
-// multifrontal LDL^T with 2x2 pivoting takes 6.5 s (bench/RESULTS-fe3d.md).
+// slow at 3-D sizes: at 136,620 DOF CHOLMOD's simplicial LDL^T took 46 s and Eigen's
+// simplicial LL^T 162 s, where MUMPS' multifrontal LDL^T with 2x2 pivoting takes 6.5 s
+// (bench/RESULTS-fe3d.md).
 #pragma once
 #include "io/matfile.hpp"
 
