@@ -251,8 +251,6 @@ SolidGyroSolution SolidGyroscopicSolver::solve(double Omega) const {
         std::sort(zeros.begin(), zeros.end(), [&](auto a, auto b) { return omega[a].real() > omega[b].real(); });
         zeros.resize((zeros.size() + 1) / 2);
         out.roots.clear();
-        std::vector<Eigen::VectorXcd> residuals;
-        Eigen::MatrixXd W(red.V.rows(), 0);
         std::vector<Eigen::VectorXd> corrections;
         out.max_rel_error = 0;
         // Rigid roots: the defective zero eigenvalue's eigenvectors are ill-determined; the

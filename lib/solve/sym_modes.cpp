@@ -111,7 +111,20 @@ void normalise_sign(Eigen::Ref<Eigen::VectorXd> x) {
     if (x[imax] < 0.0) x = -x;
 }
 
+namespace {
+// lowest_modes with the Sturm count at lambda_max already known (known >= 0), so that
+// first_modes does not factorise K - lambda_max M a second time.
+SymModes lowest_modes_counted(const io::SparseReal& K, const io::SparseReal& M, double lambda_max, Factorization f,
+                              int known);
+}  // namespace
+
 SymModes lowest_modes(const io::SparseReal& K, const io::SparseReal& M, double lambda_max, Factorization f) {
+    return lowest_modes_counted(K, M, lambda_max, f, -1);
+}
+
+namespace {
+SymModes lowest_modes_counted(const io::SparseReal& K, const io::SparseReal& M, double lambda_max, Factorization f,
+                              int known) {
     const Eigen::Index n = K.rows();
     const bool large = f == Factorization::Supernodal || (f == Factorization::Auto && n > kLargeModel);
     SymModes out;
@@ -122,7 +135,7 @@ SymModes lowest_modes(const io::SparseReal& K, const io::SparseReal& M, double l
     // large-model factorisations are never run side by side: Debian's serial OpenBLAS,
     // which both call, is not safe to call from two threads at once (measured: the second
     // factorisation fails at random).
-    out.sturm_count = negatives_below(K, M, lambda_max, large);
+    out.sturm_count = known >= 0 ? known : negatives_below(K, M, lambda_max, large);
     out.lambda_max = lambda_max;
     op.set_shift(sigma);
     const int want = out.sturm_count;
@@ -173,6 +186,8 @@ SymModes lowest_modes(const io::SparseReal& K, const io::SparseReal& M, double l
                          " modes below the frequency bound (Sturm count); try a lower --fmax or a finer mesh check");
 }
 
+}  // namespace
+
 SymModes first_modes(const io::SparseReal& K, const io::SparseReal& M, int count, Factorization f) {
     if (count < 1) throw UsageError("the number of modes must be >= 1");
     const Eigen::Index n = K.rows();
@@ -199,7 +214,7 @@ SymModes first_modes(const io::SparseReal& K, const io::SparseReal& M, int count
             lo = mid;
         }
     }
-    SymModes all = lowest_modes(K, M, hi, f);
+    SymModes all = lowest_modes_counted(K, M, hi, f, neg);
     Eigen::Index keep = count;
     while (keep < all.lambda.size() &&
            all.lambda[keep] - all.lambda[count - 1] <= 1e-8 * std::max(std::abs(all.lambda[count - 1]), 1e-300))
