@@ -27,6 +27,7 @@ struct CampbellSpec {
     double rel_tol = 1e-7;          // accuracy wanted of every root (see solve::GyroOptions)
     bool full_solver = false;       // unreduced Arnoldi for every point (reference, slow)
     bool keep_vectors = true;
+    double coupling_tol = 1e-8;     // Model 2: couplings below this share of the largest are round-off (ModalSpeedSolver)
 };
 
 // Direction of a travelling wave exp(i(h theta - omega t)) in the frame of the output.
@@ -63,7 +64,8 @@ void put_campbell(io::MatFile& f, const CampbellResult& r, const models::AxiMatr
 // mode shapes as columns (n x 0 if some root has none): for the models' put_* functions.
 void put_campbell_roots(io::MatFile& f, const CampbellResult& r);
 Eigen::MatrixXd campbell_vectors(const CampbellResult& r, Eigen::Index n, bool imaginary);
-CampbellResult get_campbell(const io::MatFile& f);  // vectors included; DataError on inconsistency
+// Any model's container (axi, fe3d, modal): roots and vectors (X, Xi when present); DataError on inconsistency.
+CampbellResult get_campbell(const io::MatFile& f);
 
 // speed_kmh omega_rad_s h direction freq_hz growth_1_s nc family error_hz
 std::string campbell_tsv(const CampbellResult& r);

@@ -85,9 +85,9 @@ void put_campbell(io::MatFile& f, const CampbellResult& r, const models::AxiMatr
 
 CampbellResult get_campbell(const io::MatFile& f) {
     CampbellResult r;
-    if (f.has("model") && f.text("model") != "axi")
-        throw DataError("campbell container of model '" + f.text("model") +
-                        "': only axi Campbell diagrams can be read back so far (3-D mode tracking is not implemented)");
+    const std::string model = f.has("model") ? f.text("model") : std::string("axi");
+    if (model != "axi" && model != "modal" && model != "fe3d")
+        throw DataError("campbell container of unknown model '" + model + "'");
     std::string frame = f.text("frame");
     if (frame != "fixed" && frame != "rotating") throw DataError("campbell: unknown frame '" + frame + "'");
     r.frame = frame == "fixed" ? Frame::Fixed : Frame::Rotating;
@@ -107,6 +107,9 @@ CampbellResult get_campbell(const io::MatFile& f) {
         throw DataError("campbell: root arrays differ in length");
     const Eigen::MatrixXd* X = f.has("X") ? &f.dense("X") : nullptr;
     if (X && static_cast<size_t>(X->cols()) != R) throw DataError("campbell: X has a column count different from the roots");
+    const Eigen::MatrixXd* Xi = f.has("Xi") ? &f.dense("Xi") : nullptr;
+    if (Xi && (!X || Xi->rows() != X->rows() || Xi->cols() != X->cols()))
+        throw DataError("campbell: Xi does not match X in size");
     for (size_t k = 0; k < R; ++k) {
         CampbellRoot c;
         if (sp.data[k] < 1 || sp.data[k] > static_cast<std::int64_t>(r.Omega.size()))
@@ -121,6 +124,7 @@ CampbellResult get_campbell(const io::MatFile& f) {
         c.omega = {om(static_cast<Eigen::Index>(k)), gr(static_cast<Eigen::Index>(k))};
         c.error_hz = err(static_cast<Eigen::Index>(k));
         if (X) c.x = X->col(static_cast<Eigen::Index>(k));
+        if (Xi) c.xi = Xi->col(static_cast<Eigen::Index>(k));
         r.roots.push_back(std::move(c));
     }
     return r;

@@ -1,13 +1,13 @@
-// Campbell diagram of Model 2 (Eulerian modal coordinates): at each speed the whole
-// reduced problem (K + Omega^2 Ks - omega^2 I - 2 i Omega omega G) z = 0 is solved densely;
-// each root's 3-D shape x = Phi z is labelled as the Model 1 roots are (analysis::
-// campbell_solid: signed h -> direction, rigid roots below 1 Hz as exact zeros), in the
-// same CampbellResult and TSV columns, so that Models 1, 2 and 3 compare row by row.
+// Campbell diagram of Model 2 (Eulerian modal coordinates): every speed solved by
+// ModalSpeedSolver (dense, by coupled blocks, labels from the basis content), in parallel,
+// in the same CampbellResult and TSV columns as Models 1 and 3, so that the three compare
+// row by row.
 //
-// error_hz is the residual estimate of the reduced problem (the dense solve's accuracy),
-// not the truncation error of the basis. A point is "certified" when the number of roots
-// in (-omega_max, omega_max) equals the inertia count of the Hermitian P(omega_max) (for a
-// symmetric Ks: prestress, none); growth rates are kept (the paper's Ks can flutter).
+// error_hz is the residual estimate in the whole basis (the dense solve's accuracy and the
+// dropped round-off couplings), not the truncation error of the basis. A point is
+// "certified" when each block's root count in (-omega_max, omega_max) equals the inertia
+// count of its Hermitian P(omega_max) (symmetric Ks: prestress, none); growth rates are
+// kept (the paper's Ks can flutter).
 #pragma once
 #include "analysis/campbell.hpp"
 #include "models/modal_matrices.hpp"
@@ -16,8 +16,10 @@ namespace ew::analysis {
 
 CampbellResult campbell_modal(const models::ModalMatrices& m, const CampbellSpec& spec);
 
-// As put_solid_campbell, model 'modal': X and Xi are the modal coordinates z (real and
-// imaginary parts, one column per root; x = Phi z), Phi, the basis' freq_hz and mesh_*.
-void put_modal_campbell(io::MatFile& f, const CampbellResult& r, const models::ModalMatrices& m);
+// The campbell container of model 'modal': the whole modal-matrices content (so that
+// mactrack can solve further speeds from it, and orbits can form shapes x = Phi z), the
+// roots, X and Xi the modal coordinates z (real and imaginary parts, one column per root),
+// coupling_tol.
+void put_modal_campbell(io::MatFile& f, const CampbellResult& r, const models::ModalMatrices& m, double coupling_tol);
 
 }  // namespace ew::analysis

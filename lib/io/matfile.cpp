@@ -196,16 +196,35 @@ public:
         return d;
     }
 
-    // Numeric sub-element holding `count` values.
-    RawBytes numeric(std::uint64_t count, const std::string& what, std::uint32_t& type,
-                                       std::uint64_t* at = nullptr) {
+    // The data of a tag just read straight into dst (t.nbytes bytes), padding consumed.
+    void data_into(const Tag& t, void* dst, const std::string& what) {
+        if (t.small) {
+            std::memcpy(dst, t.small_data, t.nbytes);
+            return;
+        }
+        src_.read_exact(dst, t.nbytes, var() + ": " + what);
+        left_ -= t.nbytes;
+        std::uint64_t pad = std::min<std::uint64_t>(pad8(t.nbytes) - t.nbytes, left_);
+        if (pad) src_.skip(pad, var() + ": padding");
+        left_ -= pad;
+    }
+
+    // The tag of a numeric sub-element holding `count` values (checked).
+    Tag numeric_tag(std::uint64_t count, const std::string& what) {
         Tag t = tag(what);
-        if (at) *at = t.at;
         unsigned sz = numeric_size(t.type);
         if (sz == 0) fail(t.at, var() + ": " + what + " has unsupported data type " + type_name(t.type));
         if (t.nbytes % sz != 0 || t.nbytes / sz != count)
             fail(t.at, var() + ": sizes disagree: " + what + " holds " + std::to_string(t.nbytes) + " bytes of " +
                            type_name(t.type) + ", expected " + std::to_string(count) + " values");
+        return t;
+    }
+
+    // Numeric sub-element holding `count` values.
+    RawBytes numeric(std::uint64_t count, const std::string& what, std::uint32_t& type,
+                                       std::uint64_t* at = nullptr) {
+        Tag t = numeric_tag(count, what);
+        if (at) *at = t.at;
         type = t.type;
         return data(t, what);
     }
@@ -371,12 +390,24 @@ Value read_dense(MatrixReader& r, std::uint32_t cls, bool complex, bool logical,
                            ") is not an integer that fits int64");
         return a;
     }
-    RawBytes re = r.numeric(numel, "real part", type);
     if (!complex) {
+        // Stored as doubles (what every writer of large matrices does): read straight into
+        // the matrix, one copy instead of three - it is most of the time of a large file. A
+        // corrupt size then reserves at most kDirectBytes of untouched memory before the
+        // input turns out truncated; beyond that, the growing buffer.
+        constexpr std::uint64_t kDirectBytes = std::uint64_t(1) << 30;
+        const Tag t = r.numeric_tag(numel, "real part");
+        if (t.type == miDOUBLE && t.nbytes <= kDirectBytes) {
+            Eigen::MatrixXd m(rows, cols);
+            r.data_into(t, m.data(), "real part");
+            return m;
+        }
+        RawBytes re = r.data(t, "real part");
         Eigen::MatrixXd m(rows, cols);
-        to_double(re, type, m.data());
+        to_double(re, t.type, m.data());
         return m;
     }
+    RawBytes re = r.numeric(numel, "real part", type);
     std::vector<double> a(numel), b(numel);
     to_double(re, type, a.data());
     re = {};

@@ -1,9 +1,11 @@
 #include "models/modal_assembly.hpp"
 
+#include "analysis/solid_mode_labels.hpp"
 #include "core/errors.hpp"
 #include "core/parallel.hpp"
 #include "core/units.hpp"
 #include "io/container.hpp"
+#include "models/prestress3d.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -18,6 +20,92 @@ std::string num(double v) {
     char b[64];
     std::snprintf(b, sizeof b, "%.3g", v);
     return b;
+}
+
+// Pairs every basis mode of h >= 1 with the mode of the same h, family and nc (of the two
+// nearest in frequency, within 5 %) with which it makes a travelling wave: the labeller's
+// sign share of phi_a + i phi_b above 0.9. Degenerate pairs always qualify (any orthonormal
+// pair of a +-h eigenspace is in quadrature); so do the halves of a pair split by a small
+// perturbation, whose standing shapes are still cos and sin of h theta.
+void find_quadrature_partners(ModalMatrices& out, int threads) {
+    const analysis::SolidModeLabeller labeller(out.mesh);
+    const int k = static_cast<int>(out.modes.size());
+    std::vector<std::vector<int>> candidates(k);
+    for (int a = 0; a < k; ++a) {
+        const ModalBasisMode& ma = out.modes[a];
+        if (ma.h < 1) continue;
+        std::vector<int> c;
+        for (int b = a + 1; b < k; ++b) {
+            const ModalBasisMode& mb = out.modes[b];
+            if (mb.h == ma.h && mb.family == ma.family && mb.nc == ma.nc &&
+                std::abs(mb.freq_hz - ma.freq_hz) <= 0.05 * std::max(ma.freq_hz, 1.0))
+                c.push_back(b);
+        }
+        std::stable_sort(c.begin(), c.end(), [&](int x, int y) {
+            return std::abs(out.modes[x].freq_hz - ma.freq_hz) < std::abs(out.modes[y].freq_hz - ma.freq_hz);
+        });
+        if (c.size() > 2) c.resize(2);
+        candidates[a] = c;
+    }
+    // The labels of every candidate pair in parallel, then the pairing in mode order.
+    std::vector<std::pair<int, int>> tasks;
+    for (int a = 0; a < k; ++a)
+        for (int b : candidates[a]) tasks.push_back({a, b});
+    std::vector<int> signed_h(tasks.size(), 0);
+    parallel_for(static_cast<int>(tasks.size()), threads, [&](int t, int) {
+        const auto [a, b] = tasks[t];
+        const analysis::SolidModeLabel l =
+            labeller.label(out.Phi.col(a), out.Phi.col(b), std::max(out.modes[a].freq_hz, 1.0), 0.0);
+        if (std::abs(l.h) == out.modes[a].h && l.sign_fraction > 0.9) signed_h[t] = l.h > 0 ? 1 : -1;
+    });
+    for (size_t t = 0; t < tasks.size(); ++t) {
+        const auto [a, b] = tasks[t];
+        if (signed_h[t] == 0 || out.modes[a].quadrature >= 0 || out.modes[b].quadrature >= 0) continue;
+        out.modes[a].quadrature = b;
+        out.modes[a].sense = signed_h[t];
+        out.modes[b].quadrature = a;
+        out.modes[b].sense = -signed_h[t];
+    }
+}
+
+// The six rigid modes of a free-free basis are any orthonormal basis of the rigid motions
+// (the eigen-solver's choice mixes them). Replaced by the rigid motions themselves,
+// M-orthonormalised within each harmonic - h = 0: translation z, rotation about z; h = 1:
+// translations x, y, rotations about x, y - each basis mode is one harmonic, so that the
+// couplings of G and Ks (and the blocks that campbell solves) separate by h. Only when all
+// six are in the basis and span exactly the rigid motions (else left as they are).
+void canonical_rigid_modes(ModalMatrices& out, const io::SparseReal& M) {
+    std::vector<int> rigid;
+    for (size_t j = 0; j < out.modes.size(); ++j)
+        if (out.modes[j].family == analysis::Family::Rigid) rigid.push_back(static_cast<int>(j));
+    if (rigid.size() != 6) return;
+    const Eigen::MatrixXd R = rigid_motions(out.mesh.nodes);  // tx ty tz rx ry rz
+    Eigen::MatrixXd P(R.rows(), 6);
+    for (int j = 0; j < 6; ++j) P.col(j) = out.Phi.col(rigid[j]);
+    const Eigen::MatrixXd MR = M * R;
+    const Eigen::MatrixXd inside = P * (P.transpose() * MR);
+    if ((inside - R).norm() > 1e-6 * R.norm()) return;
+    const int order[6] = {2, 5, 0, 1, 3, 4};  // h = 0: tz rz; h = 1: tx ty rx ry
+    const int harmonic[6] = {0, 0, 1, 1, 1, 1};
+    using analysis::Family;
+    const Family shape[6] = {Family::Axial, Family::Circumferential, Family::Radial, Family::Radial, Family::Axial, Family::Axial};
+    Eigen::MatrixXd Q(R.rows(), 6);
+    for (int j = 0; j < 6; ++j) {
+        Eigen::VectorXd v = R.col(order[j]);
+        for (int pass = 0; pass < 2; ++pass)  // Gram-Schmidt twice: orthogonal to round-off
+            for (int i = 0; i < j; ++i) v -= Q.col(i).dot(M * v) * Q.col(i);
+        Q.col(j) = v / std::sqrt(v.dot(M * v));
+    }
+    for (int j = 0; j < 6; ++j) {
+        out.Phi.col(rigid[j]) = Q.col(j);
+        ModalBasisMode& md = out.modes[rigid[j]];
+        md.freq_hz = 0;
+        md.h = harmonic[j];
+        md.nc = 0;
+        md.pair = -1;
+        md.h_fraction = 1;
+        md.shape_family = shape[j];
+    }
 }
 
 }  // namespace
@@ -140,10 +228,14 @@ ModalMatrices assemble_modal(const Fe3dMatrices& m, const ModalBasis& basis, con
     for (Eigen::Index j = 0; j < k; ++j) {
         ModalBasisMode md = basis.modes[selected[j]];
         md.pair = md.pair >= 0 ? position[md.pair] : -1;
+        // A rigid mode left as the solver gave it (not all six in the basis): axial, as the
+        // tilts that the rotation gives a frequency to.
+        md.shape_family = md.family == analysis::Family::Rigid ? analysis::Family::Axial : md.family;
         if (basis.modes[selected[j]].pair >= 0 && md.pair < 0)
             throw UsageError("the basis selection splits the degenerate pair of mode " + std::to_string(md.number));
         out.modes.push_back(md);
     }
+    canonical_rigid_modes(out, m.M);
     const Eigen::MatrixXd Mr = project(m.M, out.Phi, threads);
     const double mdev = (Mr - Eigen::MatrixXd::Identity(k, k)).cwiseAbs().maxCoeff();
     if (mdev > 1e-8)
@@ -172,6 +264,7 @@ ModalMatrices assemble_modal(const Fe3dMatrices& m, const ModalBasis& basis, con
     out.Ks = project(m.Ks, out.Phi, threads);
     if (m.stiffening != Stiffening::Paper) out.Ks = (0.5 * (out.Ks + out.Ks.transpose())).eval();
     out.c = out.Phi.transpose() * m.c;
+    find_quadrature_partners(out, threads);
     return out;
 }
 

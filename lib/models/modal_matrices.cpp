@@ -35,18 +35,17 @@ std::vector<std::int64_t> column(const io::MatFile& f, const std::string& name, 
 
 }  // namespace
 
-void put_modal_matrices(io::MatFile& file, const ModalMatrices& m) {
-    file.set("stiffening", std::string(to_string(m.stiffening)));
-    file.set("E", io::scalar_value(m.material.E));
-    file.set("nu", io::scalar_value(m.material.nu));
-    file.set("rho", io::scalar_value(m.material.rho));
-    std::vector<std::int64_t> number, pair;
+void put_basis_labels(io::MatFile& file, const std::vector<ModalBasisMode>& modes) {
+    std::vector<std::int64_t> number, pair, quadrature, sense, shape_family;
     std::vector<analysis::ModeTableRow> rows;
-    Eigen::MatrixXd purity(static_cast<Eigen::Index>(m.modes.size()), 1);
-    for (size_t i = 0; i < m.modes.size(); ++i) {
-        const ModalBasisMode& b = m.modes[i];
+    Eigen::MatrixXd purity(static_cast<Eigen::Index>(modes.size()), 1);
+    for (size_t i = 0; i < modes.size(); ++i) {
+        const ModalBasisMode& b = modes[i];
         number.push_back(b.number);
         pair.push_back(b.pair + 1);
+        quadrature.push_back(b.quadrature + 1);
+        sense.push_back(b.sense);
+        shape_family.push_back(static_cast<std::int64_t>(b.shape_family));
         analysis::ModeTableRow r;
         r.h = b.h;
         r.freq_hz = b.freq_hz;
@@ -59,7 +58,18 @@ void put_modal_matrices(io::MatFile& file, const ModalMatrices& m) {
     file.set("basis_modes", io::IntArray::column(number));
     analysis::put_mode_table(file, rows);
     file.set("pair", io::IntArray::column(pair));
+    file.set("quadrature", io::IntArray::column(quadrature));
+    file.set("sense", io::IntArray::column(sense));
+    file.set("shape_family", io::IntArray::column(shape_family));
     file.set("h_fraction", purity);
+}
+
+void put_modal_matrices(io::MatFile& file, const ModalMatrices& m) {
+    file.set("stiffening", std::string(to_string(m.stiffening)));
+    file.set("E", io::scalar_value(m.material.E));
+    file.set("nu", io::scalar_value(m.material.nu));
+    file.set("rho", io::scalar_value(m.material.rho));
+    put_basis_labels(file, m.modes);
     file.set("M", m.M);
     file.set("K", m.K);
     file.set("G", m.G);
@@ -114,7 +124,9 @@ ModalMatrices get_modal_matrices(const io::MatFile& file) {
     m.c = c.col(0);
 
     const auto number = column(file, "basis_modes", k), h = column(file, "h", k), nc = column(file, "nc", k),
-               fam = column(file, "family", k), mult = column(file, "multiplicity", k), pair = column(file, "pair", k);
+               fam = column(file, "family", k), mult = column(file, "multiplicity", k), pair = column(file, "pair", k),
+               quad = column(file, "quadrature", k), sense = column(file, "sense", k),
+               shape = column(file, "shape_family", k);
     const Eigen::MatrixXd& freq = file.dense("freq_hz");
     const Eigen::MatrixXd& purity = file.dense("h_fraction");
     if (freq.size() != k || purity.size() != k)
@@ -135,6 +147,18 @@ ModalMatrices get_modal_matrices(const io::MatFile& file) {
         b.multiplicity = static_cast<int>(mult[i]);
         b.pair = static_cast<int>(pair[i]) - 1;
         b.h_fraction = purity(i);
+        if (quad[i] < 0 || quad[i] > k || quad[i] == i + 1 || (quad[i] == 0) != (sense[i] == 0) || std::abs(sense[i]) > 1)
+            throw DataError("quadrature, sense: invalid" + where);
+        b.quadrature = static_cast<int>(quad[i]) - 1;
+        b.sense = static_cast<int>(sense[i]);
+        if (shape[i] < 1 || shape[i] > 3) throw DataError("shape_family: not an elastic family code" + where);
+        b.shape_family = static_cast<analysis::Family>(shape[i]);
+    }
+    for (Eigen::Index i = 0; i < k; ++i) {
+        const ModalBasisMode& b = m.modes[i];
+        if (b.quadrature >= 0 && (m.modes[b.quadrature].quadrature != i || m.modes[b.quadrature].sense != -b.sense))
+            throw DataError("quadrature: basis mode " + std::to_string(i + 1) +
+                            " and its partner disagree (partners and opposite senses) in the modal-matrices file");
     }
     return m;
 }

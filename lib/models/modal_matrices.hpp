@@ -13,7 +13,8 @@
 //   stiffening 'prestress' | 'paper' | 'none';  E, nu, rho
 //   basis_modes  the 1-based numbers of the basis modes in their modes file
 //   freq_hz, h, nc, family (codes, family_names), multiplicity, pair (1-based within the
-//   basis, 0 none), h_fraction: the basis modes' labels (as in a modes container)
+//   basis, 0 none), h_fraction: the basis modes' labels (as in a modes container);
+//   quadrature (1-based, 0 none), sense: the travelling-wave partners; shape_family (ModalBasisMode)
 //   Phi  the basis (n x m, M-orthonormal, Cartesian DOFs 3a + {x,y,z}): shapes x = Phi z
 //   mesh_*  the solid mesh
 // M, K, G, Ks, ... are dense: Model 2 is small by construction.
@@ -37,6 +38,17 @@ struct ModalBasisMode {
     int multiplicity = 1;
     int pair = -1;  // 0-based index of the partner within the basis, -1 none
     double h_fraction = 0;
+    // The quadrature partner (0-based, -1 none): the basis mode of the same h, family and nc
+    // with which it makes a travelling wave, phi + i phi_q of signed harmonic sense * h
+    // (sense +1 or -1; 0 without a partner). A degenerate pair's partner; on a perturbed
+    // wheel also the two halves of a split pair. Set by assemble_modal from the 3-D shapes.
+    int quadrature = -1;
+    int sense = 0;
+    // The family of the mode's shape (the motion it describes): the family itself for an
+    // elastic mode; for a rigid one the motion's (tilts and axial translation axial, in-plane
+    // translations radial, turning about the axis circumferential), which names a root that
+    // the rotation gives a frequency to (the tilts' gyroscopic whirl) as Models 1 and 3 do.
+    analysis::Family shape_family = analysis::Family::Axial;
 };
 
 struct ModalMatrices {
@@ -51,6 +63,9 @@ struct ModalMatrices {
 };
 
 void put_modal_matrices(io::MatFile& file, const ModalMatrices& m);
+// The basis modes' columns (basis_modes, the mode table, pair, quadrature, sense,
+// shape_family, h_fraction), as put_modal_matrices writes them.
+void put_basis_labels(io::MatFile& file, const std::vector<ModalBasisMode>& modes);
 // DataError on inconsistent sizes, non-finite values, M not the identity within 1e-8,
 // G not skew, K/B2/Kg not symmetric (within 1e-8 of their largest entry), Phi not sized
 // to the mesh.

@@ -18,4 +18,14 @@ struct DenseGyroRoots {
 // NumericalError if the dense eigen-solver does not converge.
 DenseGyroRoots dense_gyroscopic_roots(const Eigen::MatrixXd& K0, const Eigen::MatrixXd& G, double Omega);
 
+// The same roots when K0 is symmetric positive semidefinite (a stable rotor with a
+// symmetric stiffening): with K0 = L L^T and y = [L^T z; lambda z], lambda = -i omega, the
+// companion form is lambda y = A y with A = [[0, L^T], [-L, -2 Omega G]] real skew, so
+// omega are the eigenvalues of the Hermitian i A: exactly real, computed by a Hermitian
+// solver about twice as fast as the general one, and without the spurious imaginary parts
+// of the general one. Returns false (and leaves `out` alone) if K0 has a negative
+// eigenvalue beyond round-off (1e-10 of its largest): the roots may then be complex, and
+// the general solver is needed.
+bool hermitian_gyroscopic_roots(const Eigen::MatrixXd& K0, const Eigen::MatrixXd& G, double Omega, DenseGyroRoots& out);
+
 }  // namespace ew::solve

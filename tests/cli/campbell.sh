@@ -248,7 +248,7 @@ expect_exit 2 "^campbell: error: --frame rotating: .*fixed" -- campbell -i f3.ma
 expect_exit 2 "^campbell: error: --no-sturm applies to fe3d" -- campbell -i axi.mat --speed 300 --no-sturm --tsv
 campbell --fmax 2000 --speed 300 --no-sturm -i f3.mat -o c3.mat 2> /dev/null
 kind_is c3.mat campbell
-expect_exit 3 "^mactrack: error: .*model 'fe3d'" -- mactrack -i c3.mat -o t.mat
+expect_exit 3 "^mactrack: error: .*fe3d model; track Model 2 instead" -- mactrack -i c3.mat -o t.mat
 no_file t.mat
 
 finish

@@ -241,6 +241,78 @@ expect_exit 3 "^extrude3d: error: node [0-9]+ of the section is on the axis \(r 
     extrude3d -i axis.mat -o out.mat
 no_file out.mat
 
+# ---- imperfect wheels (--perturb) ------------------------------------------------------
+# Only the coordinates change: every other variable is the perfect mesh's, the nodes move
+# by at most A (the rim at cos(3 theta) = +-1 moves by exactly A), and the perturbation is
+# recorded.
+run_ok "--perturb rim-radius" -- extrude3d --sectors 24 --perturb rim-radius:3:0.5e-3 -v -i sec.mat -o pert.mat
+grep -q "perturbed: rim-radius:3:0.0005 .*hub below r = 150 mm, rim above r = 355.5 mm" run.err && pass ||
+    { fail "-v does not report the perturbation and its zones"; show run.err; }
+grep -q "warning" run.err && fail "a warning for 24 sectors, k = 3: $(grep warning run.err)" || pass
+"$py" - solid.mat pert.mat > pert.out 2>&1 <<'EOF2'
+import sys, numpy as np, scipy.io as sio
+a, b = (sio.loadmat(f, chars_as_strings=True) for f in sys.argv[1:3])
+bad = []
+ka = {k for k in a if not k.startswith("__")}
+kb = {k for k in b if not k.startswith("__")}
+if kb - ka != {"perturb_kind", "perturb_lobes", "perturb_amplitude"}: bad.append("new variables %s" % sorted(kb - ka))
+if ka - kb: bad.append("lost variables %s" % sorted(ka - kb))
+for k in sorted(ka & kb):
+    if k in ("nodes", "perturbation", "command", "history"): continue
+    if not np.array_equal(a[k], b[k]): bad.append("variable %s changed" % k)
+d = np.abs(b["nodes"] - a["nodes"]).max()
+r0, r1 = np.hypot(a["nodes"][:, 0], a["nodes"][:, 1]), np.hypot(b["nodes"][:, 0], b["nodes"][:, 1])
+if not (abs(np.abs(r1 - r0).max() - 0.5e-3) < 1e-12): bad.append("largest radial move %.17g, expected A = 5e-4" % np.abs(r1 - r0).max())
+if not np.array_equal(a["nodes"][:, 2], b["nodes"][:, 2]): bad.append("rim-radius moved nodes axially")
+if str(b["perturb_kind"][0]) != "rim-radius" or int(b["perturb_lobes"][0, 0]) != 3 or b["perturb_amplitude"][0, 0] != 5e-4:
+    bad.append("perturb_* = %s %s %s" % (b["perturb_kind"], b["perturb_lobes"], b["perturb_amplitude"]))
+if not str(b["perturbation"][0]).startswith("rim-radius:3:0.0005 "): bad.append("perturbation = %r" % b["perturbation"])
+if str(a["perturbation"][0] if len(a["perturbation"]) else "") != "": bad.append("perfect mesh has perturbation %r" % a["perturbation"])
+for x in bad: print("BAD:", x)
+print("perturbed nodes moved by at most %.3g m" % d)
+sys.exit(1 if bad else 0)
+EOF2
+[ $? = 0 ] && pass || { fail "--perturb changed more than the coordinates:"; show pert.out 8; }
+# Same bytes whatever the thread count, H20 too.
+extrude3d --sectors 24 --threads 2 --perturb rim-radius:3:0.5e-3 -i sec.mat -o pert2.mat
+same_bytes pert2.mat pert.mat "--perturb with --threads 2 vs 1"
+run_ok "--perturb web-thickness on H20" -- extrude3d --sectors 24 --perturb web-thickness:4:-0.08 -i sec8.mat -o pert8.mat
+matinfo --dump --var perturb_kind pert8.mat | grep -q "web-thickness" && pass || fail "perturb_kind of the H20 mesh"
+# A lobe count that does not divide the sectors works, with a warning.
+run_ok "--perturb k = 5 on 24 sectors" -- extrude3d --sectors 24 --perturb rim-radius:5:1e-3 -i sec.mat -o p5.mat
+[ "$(grep -c '' run.err)" = 1 ] && grep -q "^extrude3d: warning: --perturb: 24 sectors is not a multiple of k = 5" run.err && pass ||
+    { fail "no one-line warning for 24 sectors, k = 5"; show run.err; }
+# Bad perturbations: one line naming the option, nothing written.
+for bad in "rim-radius:1:1e-3|lobes k = 1 is an eccentric \(unbalanced\) wheel" "rim-radius:0:1e-3|k >= 2" \
+    "rim-radius:2.5:1e-3|is not a whole number" "hoop:3:1e-3|unknown kind 'hoop'" "rim-radius:3|expected KIND:LOBES:AMPLITUDE" \
+    "rim-radius:3:x|amplitude 'x' is not a number" "rim-radius:3:0|amplitude 0 is no perturbation" \
+    "rim-radius:3:0.01|exceeds 10 % of the rim's radial depth" "rim-radius:3:-7e-3|exceeds 10 % of the rim's radial depth" \
+    "web-thickness:3:0.2|exceeds 0.1" "rim-radius:13:1e-3|13 lobes need at least 26 sectors"; do
+    expect_exit 2 "^extrude3d: error: --perturb ${bad%%|*}: .*${bad#*|}" -- extrude3d --sectors 24 --perturb "${bad%%|*}" -i sec.mat -o out.mat
+    no_file out.mat
+done
+printf '0 100\n20 100\n20 400\n0 400\n' | profile2mesh --profile - -o disk.mat
+expect_exit 3 "^extrude3d: error: --perturb web-thickness:3:0.05: section mesh: no web" -- \
+    extrude3d --sectors 24 --perturb web-thickness:3:0.05 -i disk.mat -o out.mat
+no_file out.mat
+# The perturbed mesh through assemble --model fe3d (the prestress on the non-cyclic path:
+# its residual is checked there) and modes: with 3 lobes of 0.5 mm the h = 3 pair splits
+# (order A^2: about 1e-5 relative) while h = 1, 2, 4 stay pairs; the perfect mesh pairs h = 3.
+if assemble --model fe3d -i pert.mat -o pm.mat 2> asm.err && modes -i pm.mat --fmax 2600 --tsv > pm.tsv 2> modes.err &&
+    assemble --model fe3d -i solid.mat 2> asm0.err | modes --fmax 2600 --tsv > m0.tsv 2> modes0.err; then
+    pass
+    awk_check "modes of the 3-lobed wheel" pm.tsv '
+        NR > 1 && $5 != "rigid" { n[$3]++; if ($3 % 3 == 0 && $3 > 0 && $6 != 1) print "h = " $3 " at " $2 " Hz is still paired";
+                                  if ($3 % 3 != 0 && $6 != 2) print "h = " $3 " at " $2 " Hz lost its partner";
+                                  if ($3 == 3) f3[++k3] = $2 }
+        END { if (n[1] < 2 || n[2] < 4 || n[3] < 2 || n[4] < 2) print "too few modes: h=1 " n[1] " h=2 " n[2] " h=3 " n[3] " h=4 " n[4]
+              if (!(f3[2] - f3[1] > 1e-6 * f3[1] && f3[2] - f3[1] < 1e-3 * f3[1])) print "h = 3 split " f3[2] - f3[1] " Hz at " f3[1] }'
+    awk_check "modes of the perfect wheel" m0.tsv 'NR > 1 && $5 != "rigid" && $3 > 0 && $6 != 2 { print "h = " $3 " at " $2 " Hz unpaired" }'
+    echo "3 lobes of 0.5 mm: h = 3 pair at $(awk -F'\t' 'NR > 1 && $3 == 3 { printf "%s ", $2 }' pm.tsv)Hz"
+else
+    fail "assemble/modes on the perturbed mesh:"; show asm.err; show modes.err
+fi
+
 # ---- the paper's size -------------------------------------------------------------------
 profile2mesh -o paper.mat
 t0=$(date +%s%N)

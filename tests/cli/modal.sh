@@ -112,9 +112,5 @@ C='^campbell: error: '
 expect_exit 2 "$C--frame rotating: the modal model" -- campbell --speed 300 --frame rotating --tsv -i mm.mat
 expect_exit 2 "$C--table" -- campbell --speed 300 --table -i mm.mat
 expect_exit 2 "$C--basis-factor does not apply to modal" -- campbell --speed 300 --basis-factor 3 --tsv -i mm.mat
-# mactrack reads Model 3 results only: a modal one is refused, not misread
-if [ -x "$EW_BIN/mactrack" ]; then
-    expect_exit 3 "^mactrack: error: .*model 'modal'" -- mactrack -i cm.mat -o t.mat
-    no_file t.mat
-fi
+# (mactrack on modal Campbell files: tests/cli/mactrack_modal.sh)
 finish

@@ -15,6 +15,9 @@
 #include "models/modal_matrices.hpp"
 
 #include <Eigen/Eigenvalues>
+#include "analysis/solid_mode_labels.hpp"
+#include "analysis/axi_modes.hpp"
+
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -47,10 +50,17 @@ models::ModalBasis whole_basis(const models::Fe3dMatrices& m) {
     models::ModalBasis b;
     b.mesh = m.mesh;
     b.X = es.eigenvectors();
+    // Labelled as `modes` labels them (Model 2 names its roots from its basis' labels).
+    const analysis::SolidModeLabeller labeller(m.mesh);
     for (Eigen::Index i = 0; i < b.X.cols(); ++i) {
         models::ModalBasisMode md;
         md.number = static_cast<int>(i + 1);
         md.freq_hz = units::rad_to_hz(std::sqrt(std::max(0.0, es.eigenvalues()[i])));
+        const analysis::SolidModeLabel l = labeller.label(b.X.col(i), Eigen::VectorXd(), md.freq_hz, analysis::kRigidHz);
+        md.h = std::abs(l.h);
+        md.nc = l.label.nc;
+        md.family = l.label.family;
+        md.h_fraction = l.h_fraction;
         b.modes.push_back(md);
     }
     return b;
@@ -214,11 +224,24 @@ TEST(ModalModel, LabelsAgreeWithTheSolidCampbell) {
     const auto c = analysis::campbell_solid(m, s);
     ASSERT_EQ(a.roots.size(), c.roots.size());
     EXPECT_EQ(a.certified_points, 1);
-    for (size_t i = 0; i < a.roots.size(); ++i) {
-        const auto &x = a.roots[i], &y = c.roots[i];
+    // The rigid zeros' shapes are any basis of the null space (Model 2 takes the rigid
+    // motions by harmonic, Model 1 the solver's mixture): their h is not comparable.
+    auto moving = [](const analysis::CampbellResult& res) {
+        std::vector<analysis::CampbellRoot> out;
+        for (const auto& q : res.roots)
+            if (std::abs(q.omega.real()) > 2 * 3.141592653589793) out.push_back(q);
+        return out;
+    };
+    const auto ra = moving(a), rc = moving(c);
+    ASSERT_EQ(ra.size(), rc.size());
+    ASSERT_GT(ra.size(), 10u);
+    for (size_t i = 0; i < ra.size(); ++i) {
+        const auto &x = ra[i], &y = rc[i];
         EXPECT_EQ(x.speed, y.speed);
         EXPECT_EQ(x.h, y.h) << i;
-        EXPECT_EQ(x.direction, y.direction) << i;
+        // h = N_s / 2 (4 on 8 sectors) is a single discrete harmonic: no wave travels, Model 2
+        // says standing where Model 1's labeller reports the sign it defaults to.
+        if (2 * y.h != 8) EXPECT_EQ(x.direction, y.direction) << i;
         EXPECT_EQ(x.label.family, y.label.family) << i;
         EXPECT_EQ(x.label.nc, y.label.nc) << i;
         EXPECT_NEAR(x.omega.real(), y.omega.real(), 1e-6 * std::max(1.0, std::abs(y.omega.real()))) << i;

@@ -1,6 +1,7 @@
 // campbell: frequencies of the rotating wheel over a range of speeds.
 #include "analysis/campbell.hpp"
 #include "analysis/modal_campbell.hpp"
+#include "analysis/modal_speed_solver.hpp"
 #include "analysis/solid_campbell.hpp"
 #include "cli/ranges.hpp"
 #include "cli/tool.hpp"
@@ -10,6 +11,7 @@
 #include "models/axi_matrices.hpp"
 #include "models/modal_matrices.hpp"
 
+#include <algorithm>
 #include <chrono>
 #include <optional>
 #include <cstdio>
@@ -37,10 +39,14 @@ int main(int argc, char** argv) {
         "  vectors and are solved again), and the inertia of P(omega_max) (an LDL^T twice the model's\n"
         "  size, about a minute at the paper's size) certifies each speed unless --no-sturm.\n"
         "  Give the speeds explicitly for fe3d.\n"
-        "  modal matrices (Model 2, assemble --model modal): the whole reduced problem is solved\n"
-        "  densely at each speed (speeds in parallel), each root's 3-D shape Phi z labelled as for\n"
-        "  fe3d; the container's X/Xi are the modal coordinates z. The accuracy is the basis'\n"
-        "  (modes well above fmax); the Sturm count checks the dense solve. Fixed frame only.";
+        "  modal matrices (Model 2, assemble --model modal): the reduced problem is solved densely\n"
+        "  at each speed (speeds in parallel), split into the blocks of basis modes that G and Ks\n"
+        "  couple above --coupling-tol of their largest entry (one per harmonic on a cyclic wheel:\n"
+        "  modes of different h then cross exactly; 0 solves the whole basis as one block). Roots\n"
+        "  are labelled from their content of the labelled basis modes; the container holds the\n"
+        "  modal matrices and X/Xi, the modal coordinates z (x = Phi z), so that mactrack can solve\n"
+        "  further speeds. The accuracy is the basis' (modes well above fmax); the Sturm count\n"
+        "  checks the dense solve. Fixed frame only.";
     spec.options = {
         {"speed", 0, "A:B:STEP", "vehicle speeds [km/h]", "0:300:5"},
         {"omega", 0, "A:B:STEP", "wheel angular speeds [rad/s] instead of --speed", ""},
@@ -53,6 +59,7 @@ int main(int argc, char** argv) {
         {"no-sturm", 0, "", "fe3d: skip the inertia certification of each speed", ""},
         {"full", 0, "", "unreduced Arnoldi at every point (reference; slow)", ""},
         {"no-vectors", 0, "", "leave the mode shapes out of the container", ""},
+        {"coupling-tol", 0, "X", "modal: couplings below X of the largest G, Ks entry are round-off", "1e-8"},
     };
     spec.examples = {
         {"profile2mesh | assemble | campbell --speed 0:300:50 --tsv", "Campbell diagram of the built-in wheel"},
@@ -95,6 +102,7 @@ int main(int argc, char** argv) {
         if (fe3d && !a.given("speed") && !a.given("omega"))
             throw UsageError("fe3d: give --speed or --omega (each 3-D speed costs about a minute at the paper's size)");
         if (!fe3d && a.flag("no-sturm")) throw UsageError("--no-sturm applies to fe3d matrices only");
+        if (!modal && a.given("coupling-tol")) throw UsageError("--coupling-tol applies to modal matrices only");
 
         analysis::CampbellSpec cs;
         cs.fmax_hz = fmax;
@@ -104,6 +112,7 @@ int main(int argc, char** argv) {
         cs.full_solver = a.flag("full");
         cs.keep_vectors = !a.flag("no-vectors") || a.flag("table");
         if (fe3d) cs.rel_tol = 1e-6;
+        cs.coupling_tol = a.real("coupling-tol", 0.0, 0.1);
 
         std::optional<models::AxiMatrices> axi;
         std::optional<models::Fe3dMatrices> solid;
@@ -146,9 +155,16 @@ int main(int argc, char** argv) {
                              "solver; %d roots refined by Newton iteration",
                       r.points, r.roots.size(), dt, r.certified_points, fe3d ? r.refined_roots : r.full_solver_points,
                       r.refined_roots);
-        if (modal)
-            std::snprintf(msg, sizeof msg, "%d speeds, %zu roots, %.3f s on a basis of %lld modes; %d certified by Sturm count",
-                          r.points, r.roots.size(), dt, static_cast<long long>(reduced->size()), r.certified_points);
+        if (modal) {
+            const analysis::ModalSpeedSolver blocks(*reduced, cs.fmax_hz, cs.coupling_tol);
+            size_t largest = 0;
+            for (const auto& b : blocks.blocks()) largest = std::max(largest, b.size());
+            std::snprintf(msg, sizeof msg,
+                          "%d speeds, %zu roots, %.3f s on a basis of %lld modes in %zu coupled blocks (largest %zu); "
+                          "%d certified by Sturm count",
+                          r.points, r.roots.size(), dt, static_cast<long long>(reduced->size()), blocks.blocks().size(),
+                          largest, r.certified_points);
+        }
         ctx.detail(msg);
         const models::Stiffening stiff = modal ? reduced->stiffening : fe3d ? solid->stiffening : axi->stiffening;
         if (r.certified_points < r.points && stiff != models::Stiffening::Paper && !a.flag("no-sturm")) {
@@ -163,7 +179,7 @@ int main(int argc, char** argv) {
             ctx.write_text(analysis::campbell_tsv(r));
         } else {
             if (modal)
-                analysis::put_modal_campbell(out, r, *reduced);
+                analysis::put_modal_campbell(out, r, *reduced, cs.coupling_tol);
             else if (fe3d)
                 analysis::put_solid_campbell(out, r, *solid);
             else

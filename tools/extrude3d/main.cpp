@@ -7,6 +7,7 @@
 #include "io/file_extension.hpp"
 #include "io/mesh_export.hpp"
 #include "mesh/extrude.hpp"
+#include "mesh/perturbation.hpp"
 #include "mesh/section_mesh.hpp"
 #include "mesh/solid_mesh.hpp"
 
@@ -16,6 +17,7 @@
 #include <cerrno>
 #include <cstdio>
 #include <cstring>
+#include <optional>
 #include <set>
 #include <stdexcept>
 #include <unistd.h>
@@ -87,7 +89,8 @@ int main(int argc, char** argv) {
     ew::cli::Spec spec;
     spec.name = "extrude3d";
     spec.purpose = "revolve a section mesh into a 3-D solid mesh of hexahedra (Model 1's geometry)";
-    spec.synopsis = "extrude3d [--sectors N] [--export FILE[,FILE...]] [--inp-modes N] [-i FILE] [-o FILE]";
+    spec.synopsis =
+        "extrude3d [--sectors N] [--perturb KIND:K:A] [--export FILE[,FILE...]] [--inp-modes N] [-i FILE] [-o FILE]";
     spec.description =
         "  Reads a section-mesh container (profile2mesh) and writes a solid-mesh container (SI\n"
         "  units, m): the section (z, r) revolved about the z axis into N equal sectors,\n"
@@ -113,10 +116,29 @@ int main(int argc, char** argv) {
         "           comes with its NAME.bin buffer)\n"
         "  Every file is built in memory and written through a temporary, so a failure leaves\n"
         "  none behind. The container still goes to stdout or -o.\n"
+        "  --perturb KIND:K:A makes an imperfect wheel: a k-lobed change a = A cos(k theta) of\n"
+        "  the geometry (k >= 2; k = 1 would unbalance the wheel), which couples harmonics h and\n"
+        "  h +- k, so that modes of different h can veer. Only coordinates move: elements,\n"
+        "  node_section, node_theta and the sets stay, so modes are still named by harmonic.\n"
+        "  Zones from the section's axial width w(r): the rim is above the radius where w,\n"
+        "  going down from the tread, falls below half the rim's width (paper853: 355.5 mm);\n"
+        "  the hub below where w, going up from the bore, halves (150 mm); the web between.\n"
+        "    rim-radius:K:A     A in m: the whole rim ring (tread included) moves radially by\n"
+        "                       a; the web follows with a smoothstep to zero at the hub.\n"
+        "                       |A| <= 10 % of the rim's radial depth and of the web's length\n"
+        "    web-thickness:K:A  A relative (1 = 100 %): the web's axial thickness scales by\n"
+        "                       1 + a about its mid-plane (tapered to 0 over the outer\n"
+        "                       quarters of the web, so rim and hub stay). |A| <= 0.1\n"
+        "  Exact C_k symmetry needs --sectors a multiple of k (a warning says otherwise), and\n"
+        "  at least 2k sectors are needed. Elements that would be inverted or have det J\n"
+        "  halved are refused. The container records perturbation (text), perturb_kind,\n"
+        "  perturb_lobes and perturb_amplitude. assemble --model fe3d and modes accept the\n"
+        "  result (the prestress takes the general, non-cyclic path).\n"
         "  -v prints the sizes and the time taken.";
     spec.options = {
         {"sectors", 0, "N", "number of sectors around the axis (>= 3)", "132"},
         {"export", 0, "FILE[,FILE]", "also write the mesh to FILE, format by extension (see above)", ""},
+        {"perturb", 0, "KIND:K:A", "k-lobed imperfection: rim-radius (A in m) or web-thickness (A relative)", ""},
         {"inp-modes", 0, "N", "eigenvalues the .inp's *FREQUENCY step requests, rigid modes included (1..10000)", "30"},
     };
     spec.examples = {
@@ -128,6 +150,8 @@ int main(int argc, char** argv) {
          "the paper's mesh for CalculiX (ccx -i wheel) and for Gmsh"},
         {"profile2mesh --size 30 | extrude3d --sectors 24 --export coarse.inp --inp-modes 60 > coarse.solid.mat",
          "a coarse deck whose *FREQUENCY step asks for 60 eigenvalues"},
+        {"profile2mesh --size 35 | extrude3d --sectors 24 --perturb rim-radius:3:0.5e-3 -v > lobed.solid.mat",
+         "a wheel whose rim has 3 lobes of 0.5 mm: harmonics h and h +- 3 couple"},
     };
     spec.reads_input = true;
     return ew::cli::run(argc, argv, spec, [](ew::cli::Context& ctx) {
@@ -141,18 +165,33 @@ int main(int argc, char** argv) {
         const bool has_inp = std::any_of(exports.begin(), exports.end(),
                                          [](const std::string& p) { return ew::io::lower_extension(p) == ".inp"; });
         if (a.given("inp-modes") && !has_inp) throw ew::UsageError("--inp-modes: no .inp file in --export");
+        std::optional<ew::mesh::Perturbation> perturb;
+        if (a.given("perturb")) perturb = ew::mesh::parse_perturbation(a.str("perturb"));
 
         ew::io::MatFile in = ctx.read_container();
         ew::io::expect_kind(in, "section-mesh", ctx.input_name());
         const ew::mesh::SectionMesh section = ew::mesh::get_section_mesh(in);
 
         const auto t0 = std::chrono::steady_clock::now();
-        const ew::mesh::SolidMesh m = ew::mesh::revolve(section, sectors);
+        ew::mesh::SolidMesh m = ew::mesh::revolve(section, sectors);
+        if (perturb) {
+            ew::mesh::perturb(m, *perturb, "--perturb " + a.str("perturb"));
+            if (sectors % perturb->lobes != 0)
+                ctx.warn("--perturb: " + std::to_string(sectors) + " sectors is not a multiple of k = " +
+                         std::to_string(perturb->lobes) + ": the mesh is only approximately C_" +
+                         std::to_string(perturb->lobes) + " symmetric");
+        }
         const auto t1 = std::chrono::steady_clock::now();
         ctx.detail(std::to_string(section.num_nodes()) + "-node " + ew::mesh::to_string(section.type) + " section x " +
                    std::to_string(sectors) + " sectors: " + std::to_string(m.num_nodes()) + " nodes, " +
                    std::to_string(m.num_elements()) + " " + ew::mesh::to_string(m.type) + " elements, " +
                    std::to_string(3L * m.num_nodes()) + " DOF (" + ms(std::chrono::duration<double>(t1 - t0).count()) + ")");
+        if (perturb) {
+            const ew::mesh::WheelZones z = ew::mesh::wheel_zones(section);
+            char b[160];
+            std::snprintf(b, sizeof b, " (hub below r = %.6g mm, rim above r = %.6g mm)", z.r_hub * 1e3, z.r_rim * 1e3);
+            ctx.detail("perturbed: " + m.perturbation + b);
+        }
         if (!exports.empty()) {
             export_with_inp_options(exports, m, inp);
             const auto t2 = std::chrono::steady_clock::now();
@@ -160,6 +199,7 @@ int main(int argc, char** argv) {
         }
         ew::io::MatFile out = ew::io::make_container("solid-mesh", "SI: m", ctx.provenance(), &in);
         ew::mesh::put_solid_mesh(out, m);
+        if (perturb) ew::mesh::put_perturbation(out, *perturb);
         ctx.write_container(out);
     });
 }

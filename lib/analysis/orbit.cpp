@@ -1,0 +1,322 @@
+#include "analysis/orbit.hpp"
+
+#include "core/errors.hpp"
+#include "core/units.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <sstream>
+
+namespace ew::analysis {
+namespace {
+
+using Cplx = std::complex<double>;
+
+constexpr double kLineRatio = 1e-9;  // semi_minor / semi_major at or below which the orbit is a line
+
+// Sign so that the largest component (the first of equal magnitude) is positive.
+Eigen::Vector3d sign_fixed(const Eigen::Vector3d& v) {
+    int k = 0;
+    for (int i = 1; i < 3; ++i)
+        if (std::abs(v(i)) > std::abs(v(k))) k = i;
+    return v(k) < 0 ? Eigen::Vector3d(-v) : v;
+}
+
+std::string fmt(const char* f, double v) {
+    char buf[64];
+    // A unit component that is zero to round-off prints as 0, not -0.000000.
+    if (std::abs(v) < 5e-13) v = 0.0;
+    std::snprintf(buf, sizeof buf, f, v);
+    return buf;
+}
+
+std::string unit(double v) { return std::abs(v) < 5e-7 ? "0.000000" : fmt("%.6f", v); }
+
+const char* direction_word(int d) { return d > 0 ? "forward" : d < 0 ? "backward" : "standing"; }
+
+}  // namespace
+
+Orbit orbit_of(const Eigen::Vector3cd& x) {
+    const Eigen::Vector3d a = x.real(), b = x.imag();
+    const double P = a.squaredNorm(), Q = b.squaredNorm(), R = a.dot(b);
+    Orbit o;
+    const double mean = 0.5 * (P + Q), half = std::hypot(0.5 * (P - Q), R);
+    o.semi_major = std::sqrt(mean + half);
+    if (o.semi_major == 0.0) return o;  // at rest
+    // |u(phi)|^2 = mean + half cos(2 phi - 2 phi0): the major axis is u(phi0).
+    const double phi0 = half > 0 ? 0.5 * std::atan2(2 * R, P - Q) : 0.0;
+    const Eigen::Vector3d u0 = a * std::cos(phi0) + b * std::sin(phi0);
+    o.major = sign_fixed(u0.normalized());
+    // The area pi s1 s2 = pi |a x b|: the minor axis without the cancellation of
+    // sqrt(mean - half), so that a line gives exactly 0.
+    const Eigen::Vector3d axb = a.cross(b);
+    o.semi_minor = axb.norm() / o.semi_major;
+    if (o.semi_minor <= kLineRatio * o.semi_major) return o;
+    o.normal = sign_fixed(axb.normalized());
+    o.sense = axb.dot(o.normal) > 0 ? 1 : -1;
+    return o;
+}
+
+double radial_axial_angle_deg(const Eigen::Vector3d& axis) {
+    double r = axis(0), z = axis(2);
+    if (std::hypot(r, z) < 1e-12) return std::nan("");
+    if (z < 0 || (z == 0 && r < 0)) r = -r, z = -z;  // the same axis, z >= 0
+    double deg = std::atan2(r, z) * 180.0 / M_PI;    // (-90, 90]
+    if (deg <= -90.0) deg += 180.0;
+    return deg;
+}
+
+Eigen::Matrix3Xd sample_orbit(const Eigen::Vector3cd& x, int n) {
+    if (n < 2) throw UsageError("an orbit needs at least 2 samples");
+    Eigen::Matrix3Xd u(3, n);
+    for (int k = 0; k < n; ++k) {
+        // k = n - 1 is the first point again (closed curve), exactly.
+        const double phi = k == n - 1 ? 0.0 : 2.0 * M_PI * k / (n - 1);
+        u.col(k) = x.real() * std::cos(phi) + x.imag() * std::sin(phi);
+    }
+    return u;
+}
+
+OrbitSet campbell_orbits(const io::MatFile& f, const OrbitSelection& sel) {
+    OrbitSet s;
+    s.model = f.has("model") ? f.text("model") : std::string();
+    if (s.model != "fe3d" && s.model != "modal" && s.model != "axi")
+        throw DataError("campbell container of model '" + s.model + "': orbits need model fe3d, modal or axi");
+    s.frame = f.text("frame");
+    const io::IntArray sp = f.ints("root_speed"), h = f.ints("root_h"), dir = f.ints("root_direction");
+    const Eigen::MatrixXd& om = f.dense("root_omega");
+    const Eigen::MatrixXd& gr = f.dense("root_growth");
+    const Eigen::MatrixXd& kmh = f.dense("speed_kmh");
+    const Eigen::MatrixXd& Om = f.dense("Omega");
+    const Eigen::Index R = static_cast<Eigen::Index>(sp.data.size());
+    if (static_cast<Eigen::Index>(h.data.size()) != R || static_cast<Eigen::Index>(dir.data.size()) != R ||
+        om.size() != R || gr.size() != R)
+        throw DataError("campbell: root arrays differ in length");
+    if (kmh.size() != Om.size()) throw DataError("campbell: speed_kmh and Omega differ in length");
+    io::IntArray track;
+    if (f.has("root_track")) {
+        track = f.ints("root_track");
+        if (static_cast<Eigen::Index>(track.data.size()) != R)
+            throw DataError("root_track has " + std::to_string(track.data.size()) + " entries for " + std::to_string(R) + " roots");
+    }
+
+    // The roots asked for, 0-based.
+    std::vector<Eigen::Index> pick;
+    if (sel.track > 0) {
+        if (!f.has("root_track")) throw DataError("not a tracks file (no root_track): run mactrack first");
+        std::int64_t tmax = 0;
+        for (Eigen::Index k = 0; k < R; ++k) {
+            tmax = std::max(tmax, track.data[k]);
+            if (track.data[k] == sel.track) pick.push_back(k);
+        }
+        if (pick.empty())
+            throw DataError("track " + std::to_string(sel.track) + " has no roots (the tracks are 1.." + std::to_string(tmax) + ")");
+    } else {
+        for (int k : sel.roots) {
+            if (k < 1 || k > R)
+                throw UsageError("--roots: root " + std::to_string(k) + " is out of range (the file has " + std::to_string(R) + " roots)");
+            pick.push_back(k - 1);
+        }
+        if (pick.empty()) throw UsageError("no roots selected");
+    }
+    if (!f.has("X")) throw DataError("the campbell file has no mode shapes (made with --no-vectors)");
+    const Eigen::MatrixXd& X = f.dense("X");
+    if (X.cols() != R) throw DataError("campbell: X has " + std::to_string(X.cols()) + " columns for " + std::to_string(R) + " roots");
+    const Eigen::MatrixXd* Xi = nullptr;
+    if (s.model != "axi") {
+        if (!f.has("Xi")) throw DataError("campbell file of model " + s.model + " without Xi (imaginary parts of the shapes)");
+        Xi = &f.dense("Xi");
+        if (Xi->rows() != X.rows() || Xi->cols() != R) throw DataError("campbell: Xi and X differ in size");
+    }
+
+    // The point and the shapes' values there: x_P = sum_a w_a x_a, as a function of the
+    // root's coefficient vector.
+    const io::SparseReal* M = nullptr;
+    const Eigen::MatrixXd* Phi = nullptr;
+    Eigen::Index n = 0;
+    if (s.model == "axi") {
+        const mesh::SectionMesh mesh = mesh::get_section_mesh(f, "mesh_");
+        s.point = sel.point ? mesh::locate_in_section(mesh, (*sel.point)(0), (*sel.point)(1), (*sel.point)(2))
+                            : mesh::section_contact_point(mesh);
+        n = 3 * static_cast<Eigen::Index>(mesh.num_nodes());
+    } else {
+        const mesh::SolidMesh mesh = mesh::get_solid_mesh(f, "mesh_");
+        s.point = sel.point ? mesh::locate_in_solid(mesh, (*sel.point)(0), (*sel.point)(1), (*sel.point)(2))
+                            : mesh::solid_contact_point(mesh);
+        n = 3 * static_cast<Eigen::Index>(mesh.num_nodes());
+    }
+    const Eigen::MatrixXd* Mz = nullptr;
+    if (s.model == "modal") {
+        Phi = &f.dense("Phi");
+        if (f.has("M")) {
+            Mz = &f.dense("M");
+            if (Mz->rows() != X.rows() || Mz->cols() != X.rows()) throw DataError("campbell: the modal M is not sized to the basis");
+        }
+        if (Phi->rows() != n || Phi->cols() != X.rows())
+            throw DataError("campbell: Phi is " + std::to_string(Phi->rows()) + " x " + std::to_string(Phi->cols()) +
+                            ", expected " + std::to_string(n) + " x " + std::to_string(X.rows()));
+    } else {
+        if (X.rows() != n) throw DataError("campbell: X has " + std::to_string(X.rows()) + " rows, the mesh " + std::to_string(n) + " DOFs");
+        M = &f.sparse("M");
+        if (M->rows() != n || M->cols() != n) throw DataError("campbell: M is not sized to the mesh");
+    }
+    const double c = std::cos(s.point.theta), sn = std::sin(s.point.theta);
+
+    for (Eigen::Index k : pick) {
+        OrbitRoot o;
+        o.root = static_cast<int>(k + 1);
+        o.track = f.has("root_track") ? static_cast<int>(track.data[k]) : 0;
+        const std::int64_t si = sp.data[k];
+        if (si < 1 || si > kmh.size()) throw DataError("campbell: root " + std::to_string(k + 1) + " has speed index out of range");
+        o.speed_kmh = kmh(si - 1);
+        o.Omega = Om(si - 1);
+        o.freq_hz = units::rad_to_hz(std::abs(om(k)));
+        o.growth = gr(k);
+        o.h = static_cast<int>(h.data[k]);
+        o.direction = static_cast<int>(dir.data[k]);
+        double norm2 = 0;
+        Eigen::Vector3cd x = Eigen::Vector3cd::Zero();
+        if (s.model == "axi") {
+            // Real form W = (V_r, i V_theta, V_z); the harmonic is exp(i h theta) and the
+            // root's time factor exp(-i omega t) with omega signed: a negative omega is the
+            // conjugate amplitude at the positive frequency.
+            const Eigen::VectorXd V = X.col(k);
+            norm2 = V.dot(*M * V);
+            for (size_t j = 0; j < s.point.nodes.size(); ++j) {
+                const Eigen::Index a = 3 * static_cast<Eigen::Index>(s.point.nodes[j]);
+                x += s.point.weights[j] * Eigen::Vector3cd(V(a), Cplx(0, V(a + 1)), V(a + 2));
+            }
+            x *= std::polar(1.0, o.h * s.point.theta);
+            if (om(k) < 0) x = x.conjugate();
+        } else {
+            // Models 1 and 2: the shape is that of the solver's root at +|omega| (the
+            // stored omega only carries the direction's sign).
+            Eigen::VectorXcd z(X.rows());
+            z.real() = X.col(k);
+            z.imag() = Xi->col(k);
+            Eigen::Vector3cd cart = Eigen::Vector3cd::Zero();
+            if (Phi) {
+                // The basis is M-orthonormal (modal M = I); the stored reduced M, when the
+                // container has it, covers a basis that is not.
+                norm2 = Mz ? z.dot(Mz->cast<Cplx>() * z).real() : z.squaredNorm();
+                for (size_t j = 0; j < s.point.nodes.size(); ++j) {
+                    const Eigen::Index a = 3 * static_cast<Eigen::Index>(s.point.nodes[j]);
+                    cart += s.point.weights[j] * (Phi->middleRows(a, 3).cast<Cplx>() * z);
+                }
+            } else {
+                norm2 = X.col(k).dot(*M * X.col(k)) + Xi->col(k).dot(*M * Xi->col(k));
+                for (size_t j = 0; j < s.point.nodes.size(); ++j) {
+                    const Eigen::Index a = 3 * static_cast<Eigen::Index>(s.point.nodes[j]);
+                    cart += s.point.weights[j] * z.segment(a, 3);
+                }
+            }
+            x = Eigen::Vector3cd(c * cart(0) + sn * cart(1), -sn * cart(0) + c * cart(1), cart(2));
+        }
+        if (!(norm2 > 0) || !std::isfinite(norm2))
+            throw DataError("campbell: root " + std::to_string(k + 1) + " has a zero or non-finite shape");
+        o.x = x / std::sqrt(norm2);
+        o.orbit = orbit_of(o.x);
+        s.roots.push_back(std::move(o));
+    }
+    return s;
+}
+
+std::string orbits_tsv(const OrbitSet& s) {
+    std::ostringstream t;
+    t << "root\ttrack\tspeed_kmh\tfreq_hz\th\tdirection\tsemi_major_m\tsemi_minor_m\tmajor_r\tmajor_t\tmajor_z"
+         "\tangle_rz_deg\tnormal_r\tnormal_t\tnormal_z\tsense\n";
+    for (const auto& o : s.roots) {
+        const Orbit& e = o.orbit;
+        const double ang = radial_axial_angle_deg(e.major);
+        t << o.root << '\t' << o.track << '\t' << fmt("%.6g", o.speed_kmh) << '\t' << fmt("%.6f", o.freq_hz) << '\t' << o.h
+          << '\t' << direction_word(o.direction) << '\t' << fmt("%.6e", e.semi_major) << '\t' << fmt("%.6e", e.semi_minor);
+        for (int i = 0; i < 3; ++i) t << '\t' << unit(e.major(i));
+        t << '\t' << (std::isnan(ang) ? std::string("nan") : fmt("%.4f", ang));
+        for (int i = 0; i < 3; ++i) t << '\t' << unit(e.normal(i));
+        t << '\t' << e.sense << '\n';
+    }
+    return t.str();
+}
+
+std::string orbit_curves_tsv(const OrbitSet& s, int samples) {
+    std::ostringstream t;
+    t << "root\tspeed_kmh\tfreq_hz\tk\tphase_deg\tu_r\tu_t\tu_z\n";
+    bool first = true;
+    for (const auto& o : s.roots) {
+        if (!first) t << "\n\n";  // gnuplot: a new data block per orbit
+        first = false;
+        const Eigen::Matrix3Xd u = sample_orbit(o.x, samples);
+        for (int k = 0; k < samples; ++k) {
+            t << o.root << '\t' << fmt("%.6g", o.speed_kmh) << '\t' << fmt("%.6f", o.freq_hz) << '\t' << k << '\t'
+              << fmt("%.4f", k == samples - 1 ? 360.0 : 360.0 * k / (samples - 1));
+            for (int i = 0; i < 3; ++i) t << '\t' << fmt("%.6e", u(i, k));
+            t << '\n';
+        }
+    }
+    return t.str();
+}
+
+void put_orbits(io::MatFile& out, const OrbitSet& s, int samples) {
+    const Eigen::Index R = static_cast<Eigen::Index>(s.roots.size());
+    std::vector<std::int64_t> root, track, h, dir, sense, pn;
+    Eigen::MatrixXd kmh(R, 1), freq(R, 1), growth(R, 1), smaj(R, 1), smin(R, 1), ang(R, 1), major(R, 3), normal(R, 3),
+        xre(R, 3), xim(R, 3), ur(R, samples), ut(R, samples), uz(R, samples);
+    for (Eigen::Index k = 0; k < R; ++k) {
+        const OrbitRoot& o = s.roots[k];
+        root.push_back(o.root);
+        track.push_back(o.track);
+        h.push_back(o.h);
+        dir.push_back(o.direction);
+        sense.push_back(o.orbit.sense);
+        kmh(k) = o.speed_kmh;
+        freq(k) = o.freq_hz;
+        growth(k) = o.growth;
+        smaj(k) = o.orbit.semi_major;
+        smin(k) = o.orbit.semi_minor;
+        ang(k) = radial_axial_angle_deg(o.orbit.major);
+        major.row(k) = o.orbit.major.transpose();
+        normal.row(k) = o.orbit.normal.transpose();
+        xre.row(k) = o.x.real().transpose();
+        xim.row(k) = o.x.imag().transpose();
+        const Eigen::Matrix3Xd u = sample_orbit(o.x, samples);
+        ur.row(k) = u.row(0);
+        ut.row(k) = u.row(1);
+        uz.row(k) = u.row(2);
+    }
+    Eigen::MatrixXd zrt(1, 3);
+    zrt << s.point.z, s.point.r, s.point.theta;
+    Eigen::MatrixXd w(static_cast<Eigen::Index>(s.point.weights.size()), 1);
+    for (size_t j = 0; j < s.point.nodes.size(); ++j) {
+        pn.push_back(s.point.nodes[j] + 1);
+        w(static_cast<Eigen::Index>(j)) = s.point.weights[j];
+    }
+    out.set("model", s.model);
+    out.set("frame", s.frame);
+    out.set("components", std::string("radial,tangential,axial"));
+    out.set("point_zrt", zrt);
+    out.set("point_nodes", io::IntArray::column(pn));
+    out.set("point_weights", w);
+    out.set("point_element", io::scalar_value(s.point.element + 1));
+    out.set("point_offset", io::scalar_value(s.point.offset));
+    out.set("root", io::IntArray::column(root));
+    out.set("track", io::IntArray::column(track));
+    out.set("speed_kmh", kmh);
+    out.set("freq_hz", freq);
+    out.set("growth_1_s", growth);
+    out.set("h", io::IntArray::column(h));
+    out.set("direction", io::IntArray::column(dir));
+    out.set("semi_major", smaj);
+    out.set("semi_minor", smin);
+    out.set("major", major);
+    out.set("angle_rz_deg", ang);
+    out.set("normal", normal);
+    out.set("sense", io::IntArray::column(sense));
+    out.set("x_re", xre);
+    out.set("x_im", xim);
+    out.set("orbit_r", ur);
+    out.set("orbit_t", ut);
+    out.set("orbit_z", uz);
+}
+
+}  // namespace ew::analysis
