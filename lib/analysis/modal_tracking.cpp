@@ -3,6 +3,7 @@
 #include "analysis/assignment.hpp"
 #include "analysis/mac.hpp"
 #include "core/errors.hpp"
+#include "core/parallel.hpp"
 #include "core/units.hpp"
 
 #include <boost/math/tools/minima.hpp>
@@ -119,12 +120,27 @@ private:
             }
             return roots;
         }
-        ModalSpeedPoint p = solver_.solve(s, Omega, true);
+        ModalSpeedPoint p = presolved(s);
         if (static_cast<int>(p.roots.size()) != b - a)
             throw DataError("the campbell file's roots at " + fmt("%.6g", samples_.speed_kmh[s]) +
                             " km/h are not those of its modal matrices (made with another --fmax or --coupling-tol?)");
         for (size_t j = 0; j < p.roots.size(); ++j) roots.push_back(make_root(std::move(p.roots[j]), Omega, a + static_cast<int>(j)));
         return roots;
+    }
+
+    // Samples without stored vectors are solved again, kBatch speeds at a time in parallel
+    // (each speed independent: the same roots whatever the thread count); only the batch is kept.
+    static constexpr int kBatch = 32;
+    std::vector<ModalSpeedPoint> batch_;
+    int batch_first_ = -1;
+    ModalSpeedPoint presolved(int s) {
+        if (batch_first_ < 0 || s < batch_first_ || s >= batch_first_ + static_cast<int>(batch_.size())) {
+            const int n = std::min(kBatch, static_cast<int>(samples_.Omega.size()) - s);
+            batch_.assign(n, ModalSpeedPoint{});
+            batch_first_ = s;
+            parallel_for(n, o_.threads, [&](int k, int) { batch_[k] = solver_.solve(s + k, samples_.Omega[s + k], true); });
+        }
+        return std::move(batch_[s - batch_first_]);
     }
 
     int new_track() {
@@ -410,6 +426,15 @@ private:
                 e.kind = "crossing";
             }
             characterise(e, mn, pa.block);
+            if (e.kind == "crossing") {
+                // The tracks keep their shapes through a crossing (characterise measures the
+                // branches ordered by frequency, which exchange there), and a crossing inside
+                // one block is exact by symmetry when the branches do not couple (the +h and
+                // -h waves of one harmonic): the coupling is round-off.
+                std::swap(e.mac_keep, e.mac_exchange);
+                e.zone_kmh = 0;
+                e.symmetric = e.coupling_hz <= 1e-9 * std::max(pa.f(), pb.f());
+            }
             e.speed_kmh = kmh(mn.Omega);
             e.width_kmh = o_.min_step_kmh;
             e.resolved = true;

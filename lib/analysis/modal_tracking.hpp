@@ -5,8 +5,9 @@
 //   crossing  the two frequencies meet (their gap at the located speed is what the
 //             remaining interval allows) and each branch keeps its shape. `symmetric`: the
 //             two roots live in blocks that G and Ks do not couple (on a cyclic wheel,
-//             different h) - the crossing is exact by symmetry, and `coupling_*` are the
-//             round-off couplings between the blocks that say so;
+//             different h; `coupling_*` are the round-off couplings between the blocks
+//             that say so), or in one block but with a round-off coupling_hz (the +h and -h
+//             waves of one harmonic): the crossing is exact by symmetry;
 //   veering   the frequencies come to a minimum gap > 0 and the branches exchange their
 //             shapes (mac_exchange: MAC of each branch before the event with the other
 //             after it); the tracks follow the frequencies (the lower stays the lower);
@@ -37,6 +38,7 @@ struct ModalTrackingOptions {
     double min_step_kmh = 1e-5;  // refinement stops at intervals this small
     double coupling_tol = 1e-8;  // ModalSpeedSolver
     double fmax_hz = 5000;
+    int threads = 1;             // samples solved again in parallel (no effect on the result)
 };
 
 struct ModalTrackPoint {
@@ -58,8 +60,10 @@ struct ModalEvent {
     bool symmetric = false;
     double speed_kmh = 0, width_kmh = 0;  // located speed, the interval it is known within
     double min_gap_hz = 0;
+    // MAC of each track's shape before the event with its own shape after it (keep) and with
+    // the other track's (exchange): a crossing keeps, a veering exchanges.
     double mac_keep = 0, mac_exchange = 0;
-    double zone_kmh = 0;  // veering: the speed interval over which the shapes exchange (MAC 0.9)
+    double zone_kmh = 0;  // veering: the speed interval over which the shapes exchange (MAC 0.9); 0 otherwise
     double coupling_hz = 0, coupling_G = 0, coupling_Ks = 0;
     bool resolved = false;  // located to min_step_kmh (or better)
 };

@@ -23,6 +23,7 @@ void track_modal_file(cli::Context& ctx, io::MatFile& in, const analysis::Campbe
     if (o.mac_sure < o.mac_min) throw UsageError("--mac-sure must not be below --mac-min");
     o.fmax_hz = r.fmax_hz;
     o.coupling_tol = in.scalar("coupling_tol");
+    o.threads = ctx.threads();
     const models::ModalMatrices m = models::get_modal_matrices(in);
     const auto t0 = std::chrono::steady_clock::now();
     const analysis::ModalTracking t = analysis::track_modal(m, r, o);
