@@ -1,6 +1,7 @@
 #include "cli/tool.hpp"
 
 #include "cli/atomic_file.hpp"
+#include "cli/huge_pages.hpp"
 #include "core/errors.hpp"
 #include "core/version.hpp"
 
@@ -332,6 +333,7 @@ int run(int argc, char** argv, const Spec& spec, const std::function<void(Contex
 }
 
 int run(int argc, char** argv, const Spec& spec, const std::function<int(Context&)>& body) {
+    restart_with_huge_pages(argv);
     std::ios::sync_with_stdio(false);
     const std::string& tool = spec.name;
     try {

@@ -1,0 +1,56 @@
+# Picks one event between two labelled branches from `mactrack --events` tables, as the
+# paper's Figs. 7-8 need it: on the first table (the imperfect wheel) the event of the two
+# labels, of kind KIND (default veering; kind='' takes any), the strongest (largest
+# coupling_hz) if several; on each further table (the perfect wheel, a zoomed run) the event
+# of the same two labels with the same directions, nearest in speed to the first one.
+# usage: awk -F'\t' -v a=H:NC:FAMILY -v b=H:NC:FAMILY [-v kind=veering] \
+#            [-v names='perturbed perfect'] -f veering-pick.awk FIRST.tsv [OTHER.tsv ...]
+# Output: a header, then one row per table: wheel (its name) and the event's columns.
+# A table without such an event is an error (exit 1) naming the table and listing its events
+# of those two labels, so that a too small imperfection is reported, not plotted.
+BEGIN {
+    FS = OFS = "\t"
+    if (a == "" || b == "") { print "veering-pick: give -v a=H:NC:FAMILY -v b=H:NC:FAMILY" > "/dev/stderr"; bad = 1; exit 1 }
+    if (!("kind" in ENVIRON) && kind == "") kind = "veering"
+    if (kind == "any") kind = ""
+    nn = split(names, name, " ")
+}
+FNR == 1 {
+    if (nfile) finish_file()
+    nfile++
+    if ($1 != "track_a" || $4 != "speed_kmh" || $17 != "zone_kmh") {
+        print "veering-pick: " FILENAME ": not a mactrack --events table" > "/dev/stderr"; bad = 1; exit 1
+    }
+    if (nfile == 1) print "wheel", $0
+    best = ""; listed = ""
+    next
+}
+{
+    la = $7 ":" $9 ":" $10; lb = $11 ":" $13 ":" $14
+    if (la == a && lb == b) { da = $8; db = $12 }
+    else if (la == b && lb == a) { da = $12; db = $8 }
+    else next
+    listed = listed sprintf("\n  %s at %s km/h, min gap %s Hz (%s %s / %s %s)", $3, $4, $6, a, da, b, db)
+    if (nfile == 1) {
+        if (kind != "" && $3 != kind) next
+        if (best == "" || $18 + 0 > bestc) { best = $0; bestc = $18 + 0; dir_a = da; dir_b = db; speed = $4 + 0 }
+    } else {
+        if (da != dir_a || db != dir_b) next
+        d = $4 - speed; if (d < 0) d = -d
+        if (best == "" || d < bestd) { best = $0; bestd = d }
+    }
+}
+function finish_file() {
+    if (best == "") {
+        printf "veering-pick: %s: no %s event between %s%s and %s%s%s\n", FILENAME, (nfile == 1 && kind != "") ? kind : "", a,
+            (nfile == 1 ? "" : " " dir_a), b, (nfile == 1 ? "" : " " dir_b),
+            (listed == "" ? " (no event between them at all)" : "; their events:" listed) > "/dev/stderr"
+        bad = 1; exit 1
+    }
+    print (nfile <= nn ? name[nfile] : "table" nfile), best
+}
+END {
+    if (bad) exit 1
+    if (nfile == 0) { print "veering-pick: no input" > "/dev/stderr"; exit 1 }
+    finish_file()
+}
