@@ -289,11 +289,19 @@ private:
     // |u_a^H P(Omega, omega) u_b| / (2 omega): with u_a, u_b the branches' shapes away from the
     // event (nearly the uncoupled ones) and P at the event, where their own terms are equal,
     // this is the off-diagonal term of the two-branch problem, half the gap it opens.
-    double coupling_hz(const Root& a, const Root& b, double Omega, double omega) const {
+    // Also names the term that couples most: the gyroscopic 2 Omega omega G or the
+    // stiffening Omega^2 Ks (their parts of the off-diagonal term).
+    double coupling_hz(const Root& a, const Root& b, double Omega, double omega, std::string* by = nullptr) const {
         const Eigen::MatrixXd K0 = m_.K + (Omega * Omega) * m_.Ks;
         const Eigen::MatrixXcd P = (K0 - omega * omega * Eigen::MatrixXd::Identity(K0.rows(), K0.cols())).cast<Cplx>() -
                                    Cplx(0, 2 * Omega * omega) * m_.G.cast<Cplx>();
-        const double pab = std::abs(a.z.dot(P * b.z)) / (a.z.norm() * b.z.norm());
+        const double scale = a.z.norm() * b.z.norm();
+        const double pab = std::abs(a.z.dot(P * b.z)) / scale;
+        if (by) {
+            const double g = std::abs(a.z.dot(m_.G.cast<Cplx>() * b.z)) * 2 * Omega * omega / scale;
+            const double k = std::abs(a.z.dot(m_.Ks.cast<Cplx>() * b.z)) * Omega * Omega / scale;
+            *by = g >= k ? "G" : "Ks";
+        }
         return omega > 0 ? units::rad_to_hz(pab / (2 * omega)) : 0.0;
     }
 
@@ -361,7 +369,8 @@ private:
             if (ex >= 0.9 && e.zone_kmh == 0) e.zone_kmh = kmh(Or - Ol);
             if (ex >= 0.99 || (Ol == first && Or == last)) break;
         }
-        e.coupling_hz = coupling_hz(left.first, left.second, at.Omega, units::hz_to_rad(0.5 * (at.lower.f() + at.upper.f())));
+        e.coupling_hz = coupling_hz(left.first, left.second, at.Omega, units::hz_to_rad(0.5 * (at.lower.f() + at.upper.f())),
+                                    &e.coupled_by);
     }
 
     // pa, pb continue to ca, cb (by shape) and their frequencies changed order. Locates the
@@ -443,7 +452,7 @@ private:
         }
         const double omega = units::hz_to_rad(0.5 * (pa.f() + pb.f()));
         const double at = 0.5 * (lo + hi);
-        e.coupling_hz = coupling_hz(lo_p, hi_p, at, omega);  // across uncoupled blocks: their round-off
+        e.coupling_hz = coupling_hz(lo_p, hi_p, at, omega, &e.coupled_by);  // across uncoupled blocks: their round-off
         e.speed_kmh = kmh(at);
         e.width_kmh = kmh(hi - lo);
         e.resolved = e.width_kmh <= o_.min_step_kmh * (1 + 1e-6);
@@ -549,7 +558,7 @@ std::string modal_tracks_tsv(const ModalTracking& t) {
 std::string modal_events_tsv(const ModalTracking& t) {
     std::ostringstream s;
     s << "track_a\ttrack_b\tkind\tspeed_kmh\twidth_kmh\tmin_gap_hz\th_a\tdirection_a\tnc_a\tfamily_a\th_b\tdirection_b\tnc_b"
-         "\tfamily_b\tmac_keep\tmac_exchange\tzone_kmh\tcoupling_hz\tcoupling_G\tcoupling_Ks\tsymmetric\tresolved\n";
+         "\tfamily_b\tmac_keep\tmac_exchange\tzone_kmh\tcoupling_hz\tcoupling_G\tcoupling_Ks\tsymmetric\tresolved\tcoupled_by\n";
     for (const auto& e : t.events)
         s << e.track_a + 1 << '\t' << e.track_b + 1 << '\t' << e.kind << '\t' << fmt("%.9f", e.speed_kmh) << '\t'
           << fmt("%.2e", e.width_kmh) << '\t' << fmt("%.6e", e.min_gap_hz) << '\t' << e.a.h << '\t'
@@ -558,7 +567,7 @@ std::string modal_events_tsv(const ModalTracking& t) {
           << fmt("%.6f", e.mac_keep) << '\t' << fmt("%.6f", e.mac_exchange) << '\t' << fmt("%.3e", e.zone_kmh) << '\t'
           << fmt("%.3e", e.coupling_hz) << '\t'
           << fmt("%.3e", e.coupling_G) << '\t' << fmt("%.3e", e.coupling_Ks) << '\t' << (e.symmetric ? "yes" : "no") << '\t'
-          << (e.resolved ? "yes" : "no") << '\n';
+          << (e.resolved ? "yes" : "no") << '\t' << e.coupled_by << '\n';
     return s.str();
 }
 

@@ -65,6 +65,7 @@ struct ModalEvent {
     double mac_keep = 0, mac_exchange = 0;
     double zone_kmh = 0;  // veering: the speed interval over which the shapes exchange (MAC 0.9); 0 otherwise
     double coupling_hz = 0, coupling_G = 0, coupling_Ks = 0;
+    std::string coupled_by;  // "G" or "Ks": the larger part of coupling_hz
     bool resolved = false;  // located to min_step_kmh (or better)
 };
 
@@ -85,7 +86,7 @@ ModalTracking track_modal(const models::ModalMatrices& m, const CampbellResult& 
 // track speed_kmh freq_hz h direction mac nc family refined
 std::string modal_tracks_tsv(const ModalTracking& t);
 // track_a track_b kind speed_kmh width_kmh min_gap_hz h_a direction_a nc_a family_a h_b
-// direction_b nc_b family_b mac_keep mac_exchange zone_kmh coupling_hz coupling_G coupling_Ks symmetric resolved
+// direction_b nc_b family_b mac_keep mac_exchange zone_kmh coupling_hz coupling_G coupling_Ks symmetric resolved coupled_by
 std::string modal_events_tsv(const ModalTracking& t);
 // root_track (per campbell root, 1-based, 0 none), track_* columns of every point, event_* columns.
 void put_modal_tracking(io::MatFile& f, const ModalTracking& t, const CampbellResult& samples);

@@ -37,7 +37,7 @@ awk_check "elastic tracks from rest reach 500 km/h unless they leave the band" t
 # ---- events ----------------------------------------------------------------------------
 run_ok "mactrack --events" -- mactrack --events -i c.mat && cp run.out ev.tsv
 header_is ev.tsv track_a track_b kind speed_kmh width_kmh min_gap_hz h_a direction_a nc_a family_a h_b direction_b nc_b \
-    family_b mac_keep mac_exchange zone_kmh coupling_hz coupling_G coupling_Ks symmetric resolved
+    family_b mac_keep mac_exchange zone_kmh coupling_hz coupling_G coupling_Ks symmetric resolved coupled_by
 nev=$(($(grep -c '' ev.tsv) - 1))
 [ "$nev" -ge 1 ] && pass || fail "no crossing found between 0 and 500 km/h below 3 kHz"
 # Different harmonics of a cyclic wheel are not coupled: every event is a crossing that

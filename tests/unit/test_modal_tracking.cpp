@@ -99,6 +99,7 @@ TEST(ModalTracking, CoupledOscillatorsVeerWithTheGapOfTheTwoByTwo) {
     EXPECT_LT(e.mac_keep, 0.1);
     // The half-gap estimate of the coupling: eps Omega^2 / (2 omega) at the event.
     EXPECT_NEAR(2 * e.coupling_hz, e.min_gap_hz, 0.05 * e.min_gap_hz);
+    EXPECT_EQ(e.coupled_by, "Ks");  // G = 0 here
     // No swap: the track that starts lower stays lower at every speed, with the exact frequencies.
     const auto& lower = t.tracks[0].points.front().freq_hz < t.tracks[1].points.front().freq_hz ? t.tracks[0] : t.tracks[1];
     const auto& upper = &lower == &t.tracks[0] ? t.tracks[1] : t.tracks[0];

@@ -16,12 +16,14 @@ nt = int(STATS_max)
 # first row, h/nc/family/direction, after its letter if it has one.
 fam(s) = s eq "axial" ? "ax" : s eq "radial" ? "rad" : s eq "circumferential" ? "circ" : s
 dir(s) = s eq "forward" ? "fw" : s eq "backward" ? "bw" : "st"
+dash(t) = 1 + (t - 1) % 5
 ltr(k, i) = i > words(letters) ? "" : (strstrt(word(letters, i), k . ":") == 1 ? word(letters, i)[strlen(k) + 2:] . ":" : ltr(k, i + 1))
 lab = ""
 prev = -1
 seen = 0
 fmin0 = 1e300
 fmax0 = -1e300
+set yrange [-1:1]
 set table $discard
 plot in skip 1 using (int($1) != prev ? (seen = seen + 1, prev = int($1), \
         lab = lab . " " . ltr(sprintf("%d:%d:%s", $4, $7, strcol(8)), 1) . sprintf("%d/%d/%s/%s", $4, $7, fam(strcol(8)), dir(strcol(5)))) : 0, \
@@ -39,4 +41,4 @@ set yrange [fmin:fmax]
 set xrange [*:*] noextend
 set key outside right top title "track: h/nc/family/dir at the first speed" noenhanced
 set grid
-plot for [t=1:nt] in skip 1 using 2:(int($1) == t ? $3 : 1/0) with lines lw 2 lc t dt (1 + (t - 1) % 5) title sprintf("%d %s", t, word(lab, t))
+plot for [t=1:nt] in skip 1 using 2:(int($1) == t ? $3 : 1/0) with lines lw 2 lc t dt dash(t) title sprintf("%d %s", t, word(lab, t))
