@@ -38,6 +38,10 @@ timed campbell_novec campbell -v --no-vectors --speed "$SPEEDS" --fmax "$FMAX" -
 timed mactrack mactrack -v --events -i "$work/campbell.mat" -o "$work/events.tsv"
 timed mactrack_novec mactrack -v --events -i "$work/campbell-novec.mat" -o "$work/events-novec.tsv"
 cmp -s "$work/events.tsv" "$work/events-novec.tsv" && same=yes || same=NO
+# The built-in wheel is cyclic: no elastic track (above the solvers' 1 Hz zero band at both
+# of two consecutive points) may change h or direction.
+mactrack --tsv -i "$work/campbell.mat" -o "$work/tracks.tsv" 2> /dev/null || failed=1
+changes=$(awk -F'\t' 'NR > 1 { if ($1 == t && $3 > 1 && f > 1 && ($4 != h || $5 != d)) n++; t = $1; h = $4; d = $5; f = $3 } END { print n + 0 }' "$work/tracks.tsv")
 
 # The tools' own timing lines.
 computing() { grep -Eo '[0-9.]+ s( on a basis|$)' "$work/$1.err" | head -n 1 | grep -Eo '^[0-9.]+'; }
@@ -56,8 +60,9 @@ computing() { grep -Eo '[0-9.]+ s( on a basis|$)' "$work/$1.err" | head -n 1 | g
     echo "- mactrack: $(grep -E '^mactrack: [0-9]+ tracks' "$work/mactrack.err" | sed 's/^mactrack: //')"
     echo "- mactrack on the --no-vectors file: $(grep -E '^mactrack: [0-9]+ tracks' "$work/mactrack_novec.err" | sed 's/^mactrack: //')"
     echo "- the two events tables are byte-identical: $same"
+    echo "- elastic tracks that change h or direction between consecutive points: $changes"
     echo "- events by kind: $(awk -F'\t' 'NR > 1 { n[$3 ($21 == "yes" ? " (symmetric)" : "")]++ } END { for (k in n) printf "%s %d; ", k, n[k] }' "$work/events.tsv")"
     echo "- largest coupling quoted for a symmetric crossing: $(awk -F'\t' 'NR > 1 && $21 == "yes" { g = $19 > $20 ? $19 : $20; if (g > m) m = g } END { printf "%.2e", m }' "$work/events.tsv") (relative)"
 } | tee "$work/tables.md"
-[ "$same" = yes ] || failed=1
+[ "$same" = yes ] && [ "$changes" = 0 ] || failed=1
 exit $failed

@@ -81,6 +81,8 @@ private:
     std::vector<int> first_;
     ModalTracking out_;
     std::vector<std::vector<int>> track_blocks_;  // per track, per point: the root's block
+    // Pairs of tracks that met exactly at the last speed: their roots one step before.
+    std::map<std::pair<int, int>, std::pair<Root, Root>> pending_;
 
     double kmh(double Omega) const { return Omega * kmh_per_Omega_; }
 
@@ -254,13 +256,33 @@ private:
                 const int i1 = from[j1], i2 = from[j2];
                 if (i1 < 0 || i2 < 0) continue;
                 const double dp = prev.roots[i1].f() - prev.roots[i2].f(), dc = cur.roots[j1].f() - cur.roots[j2].f();
-                if (dp * dc >= 0) continue;
-                // A degenerate pair splitting (the +-h pair leaving rest) is not an event.
                 const double fs = std::max({prev.roots[i1].f(), cur.roots[j1].f(), 1.0});
-                if (std::abs(dp) <= kCluster * fs || std::abs(dc) <= kCluster * fs) continue;
-                const bool swap = order_change(prev.roots[i1], prev.roots[i2], cur.roots[j1], cur.roots[j2],
-                                               prev.track[i1], prev.track[i2]);
-                if (swap) std::swap(from[j1], from[j2]);
+                const bool meet_p = std::abs(dp) <= kCluster * fs, meet_c = std::abs(dc) <= kCluster * fs;
+                const int ta = prev.track[i1], tb = prev.track[i2];
+                const std::pair<int, int> key{std::min(ta, tb), std::max(ta, tb)};
+                if (!meet_p && meet_c && Oc > 0) {
+                    // They meet at this very speed: the next step tells whether they cross.
+                    pending_[key] = ta < tb ? std::make_pair(prev.roots[i1], prev.roots[i2])
+                                            : std::make_pair(prev.roots[i2], prev.roots[i1]);
+                    continue;
+                }
+                const Root* pa = &prev.roots[i1];
+                const Root* pb = &prev.roots[i2];
+                if (meet_p && !meet_c) {
+                    // Leaving a meeting point: an event if the order before it has changed;
+                    // else a degenerate pair splitting (the +-h pair leaving rest) or a touch.
+                    auto it = pending_.find(key);
+                    if (it == pending_.end()) continue;
+                    const std::pair<Root, Root> before = std::move(it->second);
+                    pending_.erase(it);
+                    const Root& ba = ta < tb ? before.first : before.second;
+                    const Root& bb = ta < tb ? before.second : before.first;
+                    if ((ba.f() - bb.f()) * dc >= 0) continue;
+                    if (order_change(ba, bb, cur.roots[j1], cur.roots[j2], ta, tb)) std::swap(from[j1], from[j2]);
+                    continue;
+                }
+                if (meet_p || meet_c || dp * dc >= 0) continue;
+                if (order_change(*pa, *pb, cur.roots[j1], cur.roots[j2], ta, tb)) std::swap(from[j1], from[j2]);
             }
         cur.track.assign(cur.roots.size(), -1);
         for (size_t j = 0; j < cur.roots.size(); ++j) {
@@ -270,6 +292,17 @@ private:
             append(t, cur.roots[j], i >= 0 ? S(i, static_cast<Eigen::Index>(j)) : 1.0);
         }
         return cur;
+    }
+
+    // An event once: a veering spread over several refined steps is met again in each step
+    // whose pairing by shape crosses it; the same two tracks at the same place are one event.
+    void record(const ModalEvent& e) {
+        for (const ModalEvent& o : out_.events) {
+            const bool same_pair = (o.track_a == e.track_a && o.track_b == e.track_b) || (o.track_a == e.track_b && o.track_b == e.track_a);
+            const double near = std::max({1e-3, 0.5 * o.zone_kmh, 0.5 * e.zone_kmh});
+            if (same_pair && o.kind == e.kind && std::abs(o.speed_kmh - e.speed_kmh) <= near) return;
+        }
+        out_.events.push_back(e);
     }
 
     // The root of `roots` in `block` most like `ref`.
@@ -427,19 +460,19 @@ private:
             const int bits = std::clamp(static_cast<int>(std::ceil(-std::log2(wmin / std::max(hi, wmin)))) + 1, 8, 26);
             const double floor_hz = slope * std::max(wmin, std::ldexp(std::abs(mn.Omega), -bits));
             e.min_gap_hz = mn.gap_hz;
-            // A gap that the located interval cannot account for is an avoided crossing.
-            if (e.min_gap_hz > 10 * floor_hz) {
+            characterise(e, mn, pa.block);
+            // An avoided crossing: a gap that the located interval cannot account for, and a
+            // coupling that accounts for it (a two-branch gap is twice the coupling; one of
+            // round-off with a gap is a mismatched pair of roots, not an interaction).
+            if (e.min_gap_hz > 10 * floor_hz && 2 * e.coupling_hz >= 0.1 * e.min_gap_hz) {
                 e.kind = "veering";
                 swap = true;
             } else {
-                e.kind = "crossing";
-            }
-            characterise(e, mn, pa.block);
-            if (e.kind == "crossing") {
                 // The tracks keep their shapes through a crossing (characterise measures the
                 // branches ordered by frequency, which exchange there), and a crossing inside
                 // one block is exact by symmetry when the branches do not couple (the +h and
                 // -h waves of one harmonic): the coupling is round-off.
+                e.kind = "crossing";
                 std::swap(e.mac_keep, e.mac_exchange);
                 e.zone_kmh = 0;
                 e.symmetric = e.coupling_hz <= 1e-9 * std::max(pa.f(), pb.f());
@@ -447,7 +480,7 @@ private:
             e.speed_kmh = kmh(mn.Omega);
             e.width_kmh = o_.min_step_kmh;
             e.resolved = true;
-            out_.events.push_back(e);
+            record(e);
             return swap;
         }
         const double omega = units::hz_to_rad(0.5 * (pa.f() + pb.f()));
@@ -456,7 +489,7 @@ private:
         e.speed_kmh = kmh(at);
         e.width_kmh = kmh(hi - lo);
         e.resolved = e.width_kmh <= o_.min_step_kmh * (1 + 1e-6);
-        out_.events.push_back(e);
+        record(e);
         return swap;
     }
 
@@ -522,11 +555,11 @@ private:
         e.b = a_lower ? b0 : a0;
         e.min_gap_hz = mn.gap_hz;
         characterise(e, mn, block);
-        e.kind = e.mac_exchange > 0.5 ? "veering" : "approach";
+        e.kind = e.mac_exchange > 0.5 && 2 * e.coupling_hz >= 0.1 * e.min_gap_hz ? "veering" : "approach";
         e.speed_kmh = kmh(mn.Omega);
         e.width_kmh = o_.min_step_kmh;
         e.resolved = true;
-        out_.events.push_back(e);
+        record(e);
     }
 };
 

@@ -192,3 +192,20 @@ TEST(ModalTracking, GyroscopicPairSplitsIntoOneForwardAndOneBackwardTrack) {
     EXPECT_EQ(forward, 1);
     EXPECT_EQ(backward, 1);
 }
+
+TEST(ModalTracking, ACrossingExactlyOnASampleIsStillOneCrossing) {
+    // The frequencies meet at a sample speed (the grid passes through the crossing): the
+    // order changes across two steps with a tie between them.
+    const models::ModalMatrices m = oscillators(0.0);
+    const double Om = std::sqrt(m.K(1, 1) - m.K(0, 0));
+    analysis::CampbellSpec spec = speeds(2 * Om, 20);
+    spec.Omega[10] = Om;  // exactly (the grid's own value may differ in the last bit)
+    spec.speed_kmh[10] = Om * kR / units::kmh_to_ms;
+    const analysis::ModalTracking t = run(m, spec);
+    ASSERT_EQ(t.events.size(), 1u);
+    EXPECT_EQ(t.events[0].kind, "crossing");
+    EXPECT_TRUE(t.events[0].symmetric);
+    EXPECT_NEAR(t.events[0].speed_kmh, Om * kR / units::kmh_to_ms, 1e-5);
+    for (const auto& tr : t.tracks)
+        for (const auto& p : tr.points) EXPECT_EQ(p.h, tr.points.front().h);
+}

@@ -19,7 +19,7 @@ set xlabel "vehicle speed [km/h]"
 set ylabel "frequency [Hz]"
 set yrange [0:fmax]
 set xrange [*:*] noextend
-set key outside right top
+set key below
 set grid
 plot axi using 1:5 skip 1 with points pt 2 ps 0.6 lc rgb "#2060c0" title "Model 3 (axisymmetric)", \
      blocks(tracks) using 2:3 with lines lw 1.2 lc rgb "#d02020" title "Model 2 (modal, tracked)"
