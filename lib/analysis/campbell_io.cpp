@@ -134,7 +134,7 @@ std::string campbell_tsv(const CampbellResult& r) {
     std::ostringstream s;
     s << "speed_kmh\tomega_rad_s\th\tdirection\tfreq_hz\tgrowth_1_s\tnc\tfamily\terror_hz\n";
     for (const auto& c : r.roots) {
-        s << fmt("%.6g", r.speed_kmh[c.speed]) << '\t' << fmt("%.6f", r.Omega[c.speed]) << '\t' << c.h << '\t'
+        s << fmt("%.9g", r.speed_kmh[c.speed]) << '\t' << fmt("%.6f", r.Omega[c.speed]) << '\t' << c.h << '\t'
           << direction_name(c.direction) << '\t' << fmt("%.6f", c.freq_hz()) << '\t' << fmt("%.6g", c.omega.imag())
           << '\t' << c.label.nc << '\t' << to_string(c.label.family) << '\t' << fmt("%.2e", c.error_hz) << '\n';
     }

@@ -229,7 +229,7 @@ std::string orbits_tsv(const OrbitSet& s) {
     for (const auto& o : s.roots) {
         const Orbit& e = o.orbit;
         const double ang = radial_axial_angle_deg(e.major);
-        t << o.root << '\t' << o.track << '\t' << fmt("%.6g", o.speed_kmh) << '\t' << fmt("%.6f", o.freq_hz) << '\t' << o.h
+        t << o.root << '\t' << o.track << '\t' << fmt("%.9g", o.speed_kmh) << '\t' << fmt("%.6f", o.freq_hz) << '\t' << o.h
           << '\t' << direction_word(o.direction) << '\t' << fmt("%.6e", e.semi_major) << '\t' << fmt("%.6e", e.semi_minor);
         for (int i = 0; i < 3; ++i) t << '\t' << unit(e.major(i));
         t << '\t' << (std::isnan(ang) ? std::string("nan") : fmt("%.4f", ang));
@@ -248,7 +248,7 @@ std::string orbit_curves_tsv(const OrbitSet& s, int samples) {
         first = false;
         const Eigen::Matrix3Xd u = sample_orbit(o.x, samples);
         for (int k = 0; k < samples; ++k) {
-            t << o.root << '\t' << fmt("%.6g", o.speed_kmh) << '\t' << fmt("%.6f", o.freq_hz) << '\t' << k << '\t'
+            t << o.root << '\t' << fmt("%.9g", o.speed_kmh) << '\t' << fmt("%.6f", o.freq_hz) << '\t' << k << '\t'
               << fmt("%.4f", k == samples - 1 ? 360.0 : 360.0 * k / (samples - 1));
             for (int i = 0; i < 3; ++i) t << '\t' << fmt("%.6e", u(i, k));
             t << '\n';

@@ -127,7 +127,7 @@ std::string tracks_tsv(const Tracking& t, const CampbellResult& r) {
     for (size_t k = 0; k < t.tracks.size(); ++k)
         for (const auto& p : t.tracks[k].points) {
             const auto& c = r.roots[p.root];
-            s << k + 1 << '\t' << fmt("%.6g", r.speed_kmh[c.speed]) << '\t' << fmt("%.6f", c.freq_hz()) << '\t' << c.h
+            s << k + 1 << '\t' << fmt("%.9g", r.speed_kmh[c.speed]) << '\t' << fmt("%.6f", c.freq_hz()) << '\t' << c.h
               << '\t' << direction_name(c.direction) << '\t' << fmt("%.6f", p.mac) << '\t' << c.label.nc << '\t'
               << to_string(c.label.family) << '\n';
         }
@@ -139,7 +139,7 @@ std::string events_tsv(const Tracking& t, const CampbellResult& r) {
     s << "track_a\ttrack_b\th\tdirection\tspeed_kmh\tmin_gap_hz\tmin_mac\tkind\tresolved\n";
     for (const auto& e : t.events)
         s << e.track_a + 1 << '\t' << e.track_b + 1 << '\t' << e.h << '\t' << direction_name(e.direction) << '\t'
-          << fmt("%.6g", r.speed_kmh[e.speed]) << '\t' << fmt("%.6f", e.min_gap_hz) << '\t' << fmt("%.4f", e.min_mac)
+          << fmt("%.9g", r.speed_kmh[e.speed]) << '\t' << fmt("%.6f", e.min_gap_hz) << '\t' << fmt("%.4f", e.min_mac)
           << '\t' << e.kind << '\t' << (e.resolved ? "yes" : "no") << '\n';
     return s.str();
 }
