@@ -1,4 +1,5 @@
 // Container and text forms of a Campbell diagram.
+#include "io/export_text.hpp"
 #include "analysis/assignment.hpp"
 #include "analysis/axi_modes.hpp"
 #include "analysis/campbell.hpp"
@@ -20,11 +21,7 @@ Eigen::MatrixXd column(const std::vector<double>& v) {
 
 std::vector<double> to_vector(const Eigen::MatrixXd& m) { return std::vector<double>(m.data(), m.data() + m.size()); }
 
-std::string fmt(const char* f, double v) {
-    char buf[64];
-    std::snprintf(buf, sizeof buf, f, v);
-    return buf;
-}
+using io::text::fmt;
 
 }  // namespace
 

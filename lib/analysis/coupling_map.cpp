@@ -1,4 +1,5 @@
 #include "analysis/coupling_map.hpp"
+#include "io/export_text.hpp"
 
 #include "analysis/mode_labels.hpp"
 #include "core/errors.hpp"
@@ -9,11 +10,7 @@
 namespace ew::analysis {
 namespace {
 
-std::string fmt(const char* f, double v) {
-    char b[64];
-    std::snprintf(b, sizeof b, f, v);
-    return b;
-}
+using io::text::fmt;
 
 // |A| / max |A|; an exactly zero matrix stays zero (every coupling is then exactly nil).
 Eigen::MatrixXd normalised_magnitude(const Eigen::MatrixXd& A, double& amax) {

@@ -1,4 +1,5 @@
 #include "analysis/modal_tracking.hpp"
+#include "io/export_text.hpp"
 
 #include "analysis/assignment.hpp"
 #include "analysis/mac.hpp"
@@ -35,11 +36,7 @@ struct Step {
     std::vector<int> track;  // per root
 };
 
-std::string fmt(const char* f, double v) {
-    char b[64];
-    std::snprintf(b, sizeof b, f, v);
-    return b;
-}
+using io::text::fmt;
 
 class Tracker {
 public:

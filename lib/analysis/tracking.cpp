@@ -1,4 +1,5 @@
 #include "analysis/tracking.hpp"
+#include "io/export_text.hpp"
 
 #include "analysis/assignment.hpp"
 #include "analysis/mac.hpp"
@@ -11,11 +12,7 @@
 namespace ew::analysis {
 namespace {
 
-std::string fmt(const char* f, double v) {
-    char buf[64];
-    std::snprintf(buf, sizeof buf, f, v);
-    return buf;
-}
+using io::text::fmt;
 
 // Frequency of track t at speed s, or NaN if it has no point there.
 double freq_at(const Track& t, const CampbellResult& r, int s, double* mac_out = nullptr) {

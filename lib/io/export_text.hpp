@@ -3,6 +3,7 @@
 // read back to the same doubles.
 #pragma once
 #include <charconv>
+#include <cstdio>
 #include <cstdint>
 #include <string>
 
@@ -28,6 +29,14 @@ inline void append_int(std::string& out, std::int64_t v) {
     char b[24];
     auto r = std::to_chars(b, b + sizeof b, v);
     out.append(b, r.ptr);
+}
+
+// One number, printf-style, for the tables the tools print (the tools never set a locale,
+// so the decimal point is '.').
+inline std::string fmt(const char* format, double v) {
+    char b[64];
+    std::snprintf(b, sizeof b, format, v);
+    return b;
 }
 
 }  // namespace ew::io::text
