@@ -382,14 +382,17 @@ private:
     // outwards from Omega* in doubling steps (each pair chosen in the span of the previous
     // one) until the shapes on the two sides have exchanged (MAC 0.99) or the speeds end.
     // Fills mac_keep, mac_exchange, zone_kmh (the interval over which the exchange reaches
-    // 0.9) and coupling_hz from the shapes on the low side.
-    void characterise(ModalEvent& e, const Minimum& at, int block) {
+    // 0.9) and coupling_hz from the shapes on the low side. slope: of the uncoupled branches'
+    // difference [Hz per rad/s], 0 if unknown; the exchange takes about gap / slope, so the
+    // steps start at a tenth of that rather than at min_step.
+    void characterise(ModalEvent& e, const Minimum& at, int block, double slope) {
         const double wmin = o_.min_step_kmh / kmh_per_Omega_;
         const double first = samples_.Omega.front(), last = samples_.Omega.back();
+        const double d0 = slope > 0 ? std::max(wmin, 0.1 * at.gap_hz / slope) : wmin;
         std::pair<Root, Root> left{at.lower, at.upper}, right{at.lower, at.upper};
         e.zone_kmh = 0;
         for (int k = 0; k < 60; ++k) {
-            const double d = wmin * std::ldexp(1.0, k);
+            const double d = d0 * std::ldexp(1.0, k);
             const double Ol = std::max(at.Omega - d, first), Or = std::min(at.Omega + d, last);
             left = pair_in(Ol, block, span({&left.first, &left.second}));
             right = pair_in(Or, block, span({&right.first, &right.second}));
@@ -457,7 +460,7 @@ private:
             const int bits = std::clamp(static_cast<int>(std::ceil(-std::log2(wmin / std::max(hi, wmin)))) + 1, 8, 26);
             const double floor_hz = slope * std::max(wmin, std::ldexp(std::abs(mn.Omega), -bits));
             e.min_gap_hz = mn.gap_hz;
-            characterise(e, mn, pa.block);
+            characterise(e, mn, pa.block, slope);
             // An avoided crossing: a gap that the located interval cannot account for, and a
             // coupling that accounts for it (a two-branch gap is twice the coupling; one of
             // round-off with a gap is a mismatched pair of roots, not an interaction).
@@ -551,7 +554,10 @@ private:
         e.a = a_lower ? a0 : b0;
         e.b = a_lower ? b0 : a0;
         e.min_gap_hz = mn.gap_hz;
-        characterise(e, mn, block);
+        // The gap away from the minimum, sqrt(gap^2 + (slope d)^2), gives the slope.
+        const double g2 = std::abs(a2.freq_hz - b2.freq_hz), d2 = std::abs(O2 - mn.Omega);
+        const double slope = d2 > 0 && g2 > mn.gap_hz ? std::sqrt(g2 * g2 - mn.gap_hz * mn.gap_hz) / d2 : 0.0;
+        characterise(e, mn, block, slope);
         e.kind = e.mac_exchange > 0.5 && 2 * e.coupling_hz >= 0.1 * e.min_gap_hz ? "veering" : "approach";
         e.speed_kmh = kmh(mn.Omega);
         e.width_kmh = o_.min_step_kmh;
