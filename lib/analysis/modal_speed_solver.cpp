@@ -93,12 +93,14 @@ ModalSpeedPoint ModalSpeedSolver::solve(int speed, double Omega, bool keep_vecto
     const Cplx i(0, 1);
     ModalSpeedPoint out;
     out.certified = ks_symmetric_;
-    const Eigen::MatrixXd Kfull = m_.K + (Omega * Omega) * m_.Ks;
+    const double O2 = Omega * Omega;
     std::vector<int> all(blocks_.size());
     std::iota(all.begin(), all.end(), 0);
     for (int bi : only_blocks ? *only_blocks : all) {
         const std::vector<int>& blk = blocks_.at(static_cast<size_t>(bi));
-        const Eigen::MatrixXd K0 = sub(Kfull, blk, blk), G = sub(m_.G, blk, blk);
+        // Only this block's rows and columns of K + Omega^2 Ks: a refinement solves one or two
+        // blocks of a basis of hundreds.
+        const Eigen::MatrixXd K0 = sub(m_.K, blk, blk) + O2 * sub(m_.Ks, blk, blk), G = sub(m_.G, blk, blk);
         const Eigen::Index nb = K0.rows();
         solve::DenseGyroRoots d;
         const bool hermitian = ks_symmetric_ && solve::hermitian_gyroscopic_roots(K0, G, Omega, d);
@@ -166,7 +168,7 @@ ModalSpeedPoint ModalSpeedSolver::solve(int speed, double Omega, bool keep_vecto
             const Cplx w = omega[c];
             Eigen::VectorXcd res = Eigen::VectorXcd::Zero(k), Gz = Eigen::VectorXcd::Zero(k);
             for (Eigen::Index r = 0; r < nb; ++r) {
-                res += Kfull.col(blk[r]).cast<Cplx>() * z[blk[r]];
+                res += (m_.K.col(blk[r]) + O2 * m_.Ks.col(blk[r])).cast<Cplx>() * z[blk[r]];
                 Gz += m_.G.col(blk[r]).cast<Cplx>() * z[blk[r]];
             }
             res -= (w * w) * z + (2.0 * i * Omega * w) * Gz;

@@ -356,6 +356,13 @@ private:
         return qr.householderQ() * Eigen::MatrixXcd::Identity(Z.rows(), Z.cols());
     }
 
+    // Brent's precision (bits of the speed) that locates a minimum below `Omega` to min_step;
+    // 26 is its limit (sqrt of the double precision).
+    int brent_bits(double Omega) const {
+        const double wmin = o_.min_step_kmh / kmh_per_Omega_;
+        return std::clamp(static_cast<int>(std::ceil(-std::log2(wmin / std::max(Omega, wmin)))) + 1, 8, 26);
+    }
+
     // The minimum of the gap of the two roots of `block` in span(Q) over [lo, hi] (Brent, to
     // the km/h of min_step): its speed, gap, and the pair there.
     struct Minimum {
@@ -371,8 +378,7 @@ private:
             if (g < best.gap_hz) best = {Om, g, a, b};
             return g;
         };
-        const double wmin = o_.min_step_kmh / kmh_per_Omega_;
-        const int bits = std::clamp(static_cast<int>(std::ceil(-std::log2(wmin / std::max(hi, wmin)))) + 1, 8, 26);
+        const int bits = brent_bits(hi);
         std::uintmax_t iters = 200;
         boost::math::tools::brent_find_minima(gap, lo, hi, bits, iters);
         return best;
@@ -457,7 +463,7 @@ private:
             // minimised (Brent) over the interval.
             const Minimum mn = minimise_gap(lo, hi, pa.block, span({&pa, &pb, &ca, &cb}));
             const double slope = std::abs((ca.f() - cb.f()) - (pa.f() - pb.f())) / (hi - lo);
-            const int bits = std::clamp(static_cast<int>(std::ceil(-std::log2(wmin / std::max(hi, wmin)))) + 1, 8, 26);
+            const int bits = brent_bits(hi);
             const double floor_hz = slope * std::max(wmin, std::ldexp(std::abs(mn.Omega), -bits));
             e.min_gap_hz = mn.gap_hz;
             characterise(e, mn, pa.block, slope);
