@@ -79,4 +79,15 @@ std::vector<int> parse_int_list(const std::string& text, const std::string& opti
     return out;
 }
 
+Eigen::Vector3d parse_point_zrt(const std::string& text, const std::string& option) {
+    std::vector<double> v;
+    for (auto& item : split(text, ',')) {
+        auto x = parse_real(item);
+        if (!x) throw UsageError("--" + option + " '" + text + "': expected z,r,theta (m, m, deg), got '" + item + "'");
+        v.push_back(*x);
+    }
+    if (v.size() != 3) throw UsageError("--" + option + " '" + text + "': expected three numbers z,r,theta (m, m, deg)");
+    return {v[0], v[1], v[2] * M_PI / 180.0};
+}
+
 }  // namespace ew::cli

@@ -10,24 +10,6 @@
 
 using namespace ew;
 
-namespace {
-
-// "z,r,theta" in m, m, degrees.
-Eigen::Vector3d parse_point(const std::string& text) {
-    std::vector<double> v;
-    std::stringstream ss(text);
-    std::string item;
-    while (std::getline(ss, item, ',')) {
-        auto x = cli::parse_real(item);
-        if (!x) throw UsageError("--point '" + text + "': expected z,r,theta (m, m, deg), got '" + item + "'");
-        v.push_back(*x);
-    }
-    if (v.size() != 3 || text.back() == ',')
-        throw UsageError("--point '" + text + "': expected three numbers z,r,theta (m, m, deg)");
-    return {v[0], v[1], v[2] * M_PI / 180.0};
-}
-
-}  // namespace
 
 int main(int argc, char** argv) {
     cli::Spec spec;
@@ -78,7 +60,7 @@ int main(int argc, char** argv) {
         analysis::OrbitSelection sel;
         if (a.given("track")) sel.track = static_cast<int>(a.integer("track", 1, 1000000000));
         else sel.roots = cli::parse_int_list(a.str("roots"), "roots", 1, 1000000000);
-        if (a.given("point")) sel.point = parse_point(a.str("point"));
+        if (a.given("point")) sel.point = cli::parse_point_zrt(a.str("point"), "point");
         io::MatFile in = ctx.read_container();
         const std::string kind = io::expect_kind_of(in, {"campbell", "tracks"}, ctx.input_name());
         if (sel.track > 0 && kind != "tracks" && !in.has("root_track"))
