@@ -37,6 +37,9 @@ find_path(CHOLMOD_INCLUDE_DIR cholmod.h PATH_SUFFIXES suitesparse REQUIRED)
 target_include_directories(eulerwheel PUBLIC ${CHOLMOD_INCLUDE_DIR})
 target_link_libraries(eulerwheel PUBLIC ${CHOLMOD_LIBRARY})
 # MUMPS (sequential) for the inertia (Sturm counts) of the 3-D model's indefinite matrices.
+# UMFPACK (SuiteSparse) for the complex LU of the 3-D dynamic stiffness (frf on Model 1).
+find_library(UMFPACK_LIBRARY umfpack REQUIRED)
+target_link_libraries(eulerwheel PUBLIC ${UMFPACK_LIBRARY})
 find_library(DMUMPS_LIBRARY dmumps_seq REQUIRED)
 find_library(MUMPS_COMMON_LIBRARY mumps_common_seq REQUIRED)
 find_library(MUMPS_MPISEQ_LIBRARY mpiseq_seq REQUIRED)

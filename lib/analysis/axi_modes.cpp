@@ -1,7 +1,9 @@
 #include "analysis/axi_modes.hpp"
 
 #include "core/parallel.hpp"
+#include "core/progress.hpp"
 #include "core/units.hpp"
+#include "models/axis_regularity.hpp"
 #include "solve/sym_modes.hpp"
 
 #include <cstdio>
@@ -14,10 +16,20 @@ AxiModes axi_modes(const models::AxiMatrices& m, double fmax_hz, int threads, in
     for (const auto& [h, blocks] : m.harmonic) hs.push_back(h);
     std::vector<std::vector<AxiMode>> per(hs.size());
     const double wmax = units::hz_to_rad(fmax_hz);
+    Progress progress("modes: harmonics", static_cast<long>(hs.size()));
     parallel_for(static_cast<int>(hs.size()), threads, [&](int i, int) {
         const int h = hs[i];
-        solve::SymModes sm = count > 0 ? solve::first_modes(m.harmonic.at(h).K, m.M, count)
-                                       : solve::lowest_modes(m.harmonic.at(h).K, m.M, wmax * wmax);
+        // Nodes on the axis: solve in the admissible subspace, expand the shapes back.
+        const models::AxisReduction ax = models::axis_reduction(m.mesh, h);
+        io::SparseReal Kr, Mr;
+        if (!ax.trivial) Kr = models::reduce(ax, m.harmonic.at(h).K), Mr = models::reduce(ax, m.M);
+        const io::SparseReal& K = ax.trivial ? m.harmonic.at(h).K : Kr;
+        const io::SparseReal& Mh = ax.trivial ? m.M : Mr;
+        solve::SymModes sm = count > 0 ? solve::first_modes(K, Mh, count) : solve::lowest_modes(K, Mh, wmax * wmax);
+        if (!ax.trivial) {
+            sm.X = ax.T * sm.X;
+            for (Eigen::Index k = 0; k < sm.X.cols(); ++k) solve::normalise_sign(sm.X.col(k));
+        }
         for (Eigen::Index k = 0; k < sm.lambda.size(); ++k) {
             AxiMode md;
             md.h = h;
@@ -26,7 +38,9 @@ AxiModes axi_modes(const models::AxiMatrices& m, double fmax_hz, int threads, in
             md.label = label_axi_mode(m.mesh, m.M, md.x, md.freq_hz, kRigidHz);
             per[i].push_back(std::move(md));
         }
+        progress.step();
     });
+    progress.finish();
     AxiModes out;
     out.fmax_hz = count > 0 ? 0.0 : fmax_hz;
     for (auto& v : per)

@@ -3,7 +3,10 @@
 #include "analysis/axi_modes.hpp"
 #include "core/errors.hpp"
 #include "core/parallel.hpp"
+#include "core/progress.hpp"
 #include "core/units.hpp"
+#include "models/axis_regularity.hpp"
+#include "solve/sym_modes.hpp"
 #include "solve/gyro_qep.hpp"
 
 #include <algorithm>
@@ -59,25 +62,43 @@ CampbellResult campbell_axi(const models::AxiMatrices& m, const CampbellSpec& sp
     std::vector<FrameMatrices> fm(nh);
     std::vector<solve::GyroMatrices> gm(nh);
     std::vector<std::unique_ptr<solve::GyroscopicSolver>> solvers(nh);
+    // Nodes on the axis: every harmonic is solved in its admissible subspace (T^T A T).
+    std::vector<models::AxisReduction> ax(nh);
+    std::vector<io::SparseReal> Kr(nh), Mr(nh);
     for (int i = 0; i < nh; ++i) {
         fm[i] = frame_matrices(m, hs[i], spec.frame);
-        gm[i] = {&m.harmonic.at(hs[i]).K, &fm[i].Ks, &fm[i].Gs, &m.M};
+        ax[i] = models::axis_reduction(m.mesh, hs[i]);
+        if (ax[i].trivial) {
+            gm[i] = {&m.harmonic.at(hs[i]).K, &fm[i].Ks, &fm[i].Gs, &m.M};
+            continue;
+        }
+        Kr[i] = models::reduce(ax[i], m.harmonic.at(hs[i]).K);
+        Mr[i] = models::reduce(ax[i], m.M);
+        fm[i].Ks = models::reduce(ax[i], fm[i].Ks);
+        fm[i].Gs = models::reduce(ax[i], fm[i].Gs);
+        gm[i] = {&Kr[i], &fm[i].Ks, &fm[i].Gs, &Mr[i]};
     }
-    if (!spec.full_solver)
+    if (!spec.full_solver) {
+        Progress bases("campbell: harmonic bases", nh);
         parallel_for(nh, spec.threads, [&](int i, int) {
             solvers[i] = std::make_unique<solve::GyroscopicSolver>(gm[i], opt);
+            bases.step();
         });
+    }
 
     const int workers = std::max(1, std::min(spec.threads, ns * nh));
     // Workspaces are not copyable (they hold factorisations): one per worker and harmonic.
     std::vector<std::unique_ptr<solve::GyroWorkspace[]>> ws(workers);
     for (auto& w : ws) w = std::make_unique<solve::GyroWorkspace[]>(nh);
     std::vector<solve::GyroSolution> sol(static_cast<size_t>(ns) * nh);
+    Progress sweep("campbell: speeds x harmonics", static_cast<long>(ns) * nh);
     parallel_for(ns * nh, workers, [&](int task, int worker) {
         int s = task / nh, i = task % nh;
         sol[task] = spec.full_solver ? solve::solve_full(gm[i], spec.Omega[s], opt)
                                      : solvers[i]->solve(spec.Omega[s], ws[worker][i]);
+        sweep.step();
     });
+    sweep.finish();
 
     CampbellResult out = empty_campbell(spec);
     for (int s = 0; s < ns; ++s)
@@ -99,6 +120,10 @@ CampbellResult campbell_axi(const models::AxiMatrices& m, const CampbellSpec& sp
                 r.omega = roots[k].omega;
                 r.error_hz = units::rad_to_hz(roots[k].error_estimate);
                 double f = r.freq_hz();
+                if (!ax[i].trivial) {
+                    roots[k].x = ax[i].T * roots[k].x;
+                    solve::normalise_sign(roots[k].x);
+                }
                 r.direction = (h == 0 || f < kRigidHz) ? kStanding : (r.omega.real() > 0 ? kForward : kBackward);
                 r.label = label_axi_mode(m.mesh, m.M, roots[k].x, f, kRigidHz);
                 if (spec.keep_vectors) r.x = std::move(roots[k].x);

@@ -3,6 +3,7 @@
 #include "analysis/modal_speed_solver.hpp"
 #include "core/errors.hpp"
 #include "core/parallel.hpp"
+#include "core/progress.hpp"
 
 namespace ew::analysis {
 
@@ -13,7 +14,12 @@ CampbellResult campbell_modal(const models::ModalMatrices& m, const CampbellSpec
     const ModalSpeedSolver solver(m, spec.fmax_hz, spec.coupling_tol, spec.rel_tol);
     const int ns = static_cast<int>(spec.Omega.size());
     std::vector<ModalSpeedPoint> pts(ns);
-    parallel_for(ns, spec.threads, [&](int s, int) { pts[s] = solver.solve(s, spec.Omega[s], spec.keep_vectors); });
+    Progress sweep("campbell: speeds", ns);
+    parallel_for(ns, spec.threads, [&](int s, int) {
+        pts[s] = solver.solve(s, spec.Omega[s], spec.keep_vectors);
+        sweep.step();
+    });
+    sweep.finish();
     CampbellResult out = empty_campbell(spec);
     for (int s = 0; s < ns; ++s) {
         ++out.points;

@@ -5,6 +5,7 @@
 #include "analysis/mac.hpp"
 #include "core/errors.hpp"
 #include "core/parallel.hpp"
+#include "core/progress.hpp"
 #include "core/units.hpp"
 
 #include <boost/math/tools/minima.hpp>
@@ -60,11 +61,16 @@ public:
             prev.track.push_back(new_track());
             append(prev.track.back(), r, 1.0);
         }
+        Progress steps("mactrack: speed steps", ns - 1);
         for (int s = 1; s < ns; ++s) {
             Step cur;
             cur.roots = sample(s);
             prev = advance(prev, std::move(cur), 0);
+            if (progress_enabled()) steps.note("(" + std::to_string(out_.refined_steps) + " refined, " + std::to_string(out_.solves) + " extra solves)");
+            steps.step();
         }
+        steps.finish();
+        Progress minima("mactrack: close approaches");
         find_minima();
         return std::move(out_);
     }

@@ -1,5 +1,7 @@
 #include "analysis/orbit.hpp"
 
+#include "analysis/shape_fields.hpp"
+
 #include "core/errors.hpp"
 #include "core/units.hpp"
 
@@ -120,47 +122,22 @@ OrbitSet campbell_orbits(const io::MatFile& f, const OrbitSelection& sel) {
         }
         if (pick.empty()) throw UsageError("no roots selected");
     }
-    if (!f.has("X")) throw DataError("the campbell file has no mode shapes (made with --no-vectors)");
-    const Eigen::MatrixXd& X = f.dense("X");
-    if (X.cols() != R) throw DataError("campbell: X has " + std::to_string(X.cols()) + " columns for " + std::to_string(R) + " roots");
-    const Eigen::MatrixXd* Xi = nullptr;
-    if (s.model != "axi") {
-        if (!f.has("Xi")) throw DataError("campbell file of model " + s.model + " without Xi (imaginary parts of the shapes)");
-        Xi = &f.dense("Xi");
-        if (Xi->rows() != X.rows() || Xi->cols() != R) throw DataError("campbell: Xi and X differ in size");
-    }
-
-    // The point and the shapes' values there: x_P = sum_a w_a x_a, as a function of the
-    // root's coefficient vector.
-    const io::SparseReal* M = nullptr;
-    const Eigen::MatrixXd* Phi = nullptr;
-    Eigen::Index n = 0;
+    // The point and the shapes' values there: x_P = sum_a w_a x_a.
+    Eigen::Index mesh_nodes = 0;
     if (s.model == "axi") {
         const mesh::SectionMesh mesh = mesh::get_section_mesh(f, "mesh_");
         s.point = sel.point ? mesh::locate_in_section(mesh, (*sel.point)(0), (*sel.point)(1), (*sel.point)(2))
                             : mesh::section_contact_point(mesh);
-        n = 3 * static_cast<Eigen::Index>(mesh.num_nodes());
+        mesh_nodes = mesh.num_nodes();
     } else {
         const mesh::SolidMesh mesh = mesh::get_solid_mesh(f, "mesh_");
         s.point = sel.point ? mesh::locate_in_solid(mesh, (*sel.point)(0), (*sel.point)(1), (*sel.point)(2))
                             : mesh::solid_contact_point(mesh);
-        n = 3 * static_cast<Eigen::Index>(mesh.num_nodes());
+        mesh_nodes = mesh.num_nodes();
     }
-    const Eigen::MatrixXd* Mz = nullptr;
-    if (s.model == "modal") {
-        Phi = &f.dense("Phi");
-        if (f.has("M")) {
-            Mz = &f.dense("M");
-            if (Mz->rows() != X.rows() || Mz->cols() != X.rows()) throw DataError("campbell: the modal M is not sized to the basis");
-        }
-        if (Phi->rows() != n || Phi->cols() != X.rows())
-            throw DataError("campbell: Phi is " + std::to_string(Phi->rows()) + " x " + std::to_string(Phi->cols()) +
-                            ", expected " + std::to_string(n) + " x " + std::to_string(X.rows()));
-    } else {
-        if (X.rows() != n) throw DataError("campbell: X has " + std::to_string(X.rows()) + " rows, the mesh " + std::to_string(n) + " DOFs");
-        M = &f.sparse("M");
-        if (M->rows() != n || M->cols() != n) throw DataError("campbell: M is not sized to the mesh");
-    }
+    const ContainerShapes shapes(f, mesh_nodes);
+    if (shapes.count() != R)
+        throw DataError("campbell: X has " + std::to_string(shapes.count()) + " columns for " + std::to_string(R) + " roots");
     const double c = std::cos(s.point.theta), sn = std::sin(s.point.theta);
 
     for (Eigen::Index k : pick) {
@@ -175,42 +152,19 @@ OrbitSet campbell_orbits(const io::MatFile& f, const OrbitSelection& sel) {
         o.growth = gr(k);
         o.h = static_cast<int>(h.data[k]);
         o.direction = static_cast<int>(dir.data[k]);
-        double norm2 = 0;
+        const double norm2 = shapes.mass_norm2(k);
         Eigen::Vector3cd x = Eigen::Vector3cd::Zero();
+        for (size_t j = 0; j < s.point.nodes.size(); ++j) x += s.point.weights[j] * shapes.at(k, s.point.nodes[j]);
         if (s.model == "axi") {
-            // Real form W = (V_r, i V_theta, V_z); the harmonic is exp(i h theta) and the
-            // root's time factor exp(-i omega t) with omega signed: a negative omega is the
+            // Model 3: the section amplitude times the harmonic exp(i h theta); the root's
+            // time factor is exp(-i omega t) with omega signed: a negative omega is the
             // conjugate amplitude at the positive frequency.
-            const Eigen::VectorXd V = X.col(k);
-            norm2 = V.dot(*M * V);
-            for (size_t j = 0; j < s.point.nodes.size(); ++j) {
-                const Eigen::Index a = 3 * static_cast<Eigen::Index>(s.point.nodes[j]);
-                x += s.point.weights[j] * Eigen::Vector3cd(V(a), Cplx(0, V(a + 1)), V(a + 2));
-            }
             x *= std::polar(1.0, o.h * s.point.theta);
             if (om(k) < 0) x = x.conjugate();
         } else {
             // Models 1 and 2: the shape is that of the solver's root at +|omega| (the
-            // stored omega only carries the direction's sign).
-            Eigen::VectorXcd z(X.rows());
-            z.real() = X.col(k);
-            z.imag() = Xi->col(k);
-            Eigen::Vector3cd cart = Eigen::Vector3cd::Zero();
-            if (Phi) {
-                // The basis is M-orthonormal (modal M = I); the stored reduced M, when the
-                // container has it, covers a basis that is not.
-                norm2 = Mz ? z.dot(Mz->cast<Cplx>() * z).real() : z.squaredNorm();
-                for (size_t j = 0; j < s.point.nodes.size(); ++j) {
-                    const Eigen::Index a = 3 * static_cast<Eigen::Index>(s.point.nodes[j]);
-                    cart += s.point.weights[j] * (Phi->middleRows(a, 3).cast<Cplx>() * z);
-                }
-            } else {
-                norm2 = X.col(k).dot(*M * X.col(k)) + Xi->col(k).dot(*M * Xi->col(k));
-                for (size_t j = 0; j < s.point.nodes.size(); ++j) {
-                    const Eigen::Index a = 3 * static_cast<Eigen::Index>(s.point.nodes[j]);
-                    cart += s.point.weights[j] * z.segment(a, 3);
-                }
-            }
+            // stored omega only carries the direction's sign), Cartesian: to cylindrical at P.
+            const Eigen::Vector3cd cart = x;
             x = Eigen::Vector3cd(c * cart(0) + sn * cart(1), -sn * cart(0) + c * cart(1), cart(2));
         }
         if (!(norm2 > 0) || !std::isfinite(norm2))

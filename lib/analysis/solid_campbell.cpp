@@ -4,6 +4,7 @@
 #include "analysis/solid_mode_labels.hpp"
 #include "core/errors.hpp"
 #include "core/parallel.hpp"
+#include "core/progress.hpp"
 #include "core/units.hpp"
 #include "solve/gyro_solid.hpp"
 
@@ -45,11 +46,18 @@ CampbellResult campbell_solid(const models::Fe3dMatrices& m, const CampbellSpec&
     opt.sturm = options.sturm;
     opt.threads = spec.threads;
     solve::SolidGyroMatrices gm{&m.K, &m.Ks, &m.G, &m.M};
+    Progress basis("campbell: non-rotating basis (factorisation, Lanczos)");
     solve::SolidGyroscopicSolver solver(gm, opt);
+    basis.finish();
 
     const int ns = static_cast<int>(spec.Omega.size());
     std::vector<solve::SolidGyroSolution> sol(ns);
-    parallel_for(ns, spec.threads, [&](int s, int) { sol[s] = solver.solve(spec.Omega[s]); });
+    Progress sweep("campbell: speeds", ns);
+    parallel_for(ns, spec.threads, [&](int s, int) {
+        sol[s] = solver.solve(spec.Omega[s]);
+        sweep.step();
+    });
+    sweep.finish();
 
     SolidModeLabeller labeller(m.mesh);
     CampbellResult out = empty_campbell(spec);

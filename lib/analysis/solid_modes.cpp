@@ -2,6 +2,7 @@
 
 #include "analysis/axi_modes.hpp"
 #include "core/parallel.hpp"
+#include "core/progress.hpp"
 #include "core/units.hpp"
 #include "mesh/solid_mesh.hpp"
 #include "solve/sym_modes.hpp"
@@ -14,7 +15,11 @@ namespace ew::analysis {
 
 SolidModes solid_modes(const models::Fe3dMatrices& m, double fmax_hz, int threads, int count) {
     const double wmax = units::hz_to_rad(fmax_hz);
+    // The solver is one opaque call (Sturm count, factorisation, Lanczos): a stage whose
+    // clock keeps running, so a person sees it is alive.
+    Progress solving("modes: Sturm count, factorisation, Lanczos (" + std::to_string(m.K.rows()) + " DOF)");
     solve::SymModes sm = count > 0 ? solve::first_modes(m.K, m.M, count) : solve::lowest_modes(m.K, m.M, wmax * wmax);
+    solving.finish();
     SolidModes out;
     out.fmax_hz = count > 0 && sm.lambda.size() ? units::rad_to_hz(std::sqrt(std::max(0.0, sm.lambda.maxCoeff()))) : fmax_hz;
     out.sturm_count = sm.sturm_count;
@@ -23,11 +28,13 @@ SolidModes solid_modes(const models::Fe3dMatrices& m, double fmax_hz, int thread
     out.modes.resize(k);
     SolidModeLabeller labeller(m.mesh);
     const Eigen::VectorXd none;
+    Progress labelling("modes: labelling", k);
     parallel_for(k, threads, [&](int i, int) {
         SolidMode& md = out.modes[i];
         md.column = i;
         md.freq_hz = units::rad_to_hz(std::sqrt(std::max(0.0, sm.lambda[i])));
         md.label = labeller.label(out.X.col(i), none, md.freq_hz, kRigidHz);
+        labelling.step();
     });
     // Pairs: neighbours in frequency with the same |h| >= 1 (rigid modes excluded: their
     // frequencies are round-off).

@@ -3,6 +3,7 @@
 #include "cli/atomic_file.hpp"
 #include "cli/huge_pages.hpp"
 #include "core/errors.hpp"
+#include "core/progress.hpp"
 #include "core/version.hpp"
 
 #include <cerrno>
@@ -263,6 +264,7 @@ void Context::write_bytes(const std::string& bytes, bool binary) {
     if (f.empty() || f == "-") {
         if (binary && isatty(STDOUT_FILENO))
             throw UsageError("refusing to write a binary container to a terminal; redirect stdout or give -o FILE");
+        if (isatty(STDOUT_FILENO)) progress_interrupt();  // the data starts a line of its own
         std::cout.write(bytes.data(), static_cast<std::streamsize>(bytes.size()));
         std::cout.flush();
         // A reader that stopped early (`| head`) is not an error: end quietly, as the
@@ -291,13 +293,22 @@ void Context::write_container(const io::MatFile& file) {
 void Context::write_text(const std::string& text) { write_bytes(text, false); }
 
 void Context::info(const std::string& msg) const {
-    if (verbosity_ >= 1) std::cerr << spec_.name << ": " << msg << '\n';
+    if (verbosity_ >= 1) {
+        progress_interrupt();
+        std::cerr << spec_.name << ": " << msg << '\n';
+    }
 }
 void Context::detail(const std::string& msg) const {
-    if (verbosity_ >= 2) std::cerr << spec_.name << ": " << msg << '\n';
+    if (verbosity_ >= 2) {
+        progress_interrupt();
+        std::cerr << spec_.name << ": " << msg << '\n';
+    }
 }
 void Context::warn(const std::string& msg) const {
-    if (verbosity_ >= 1) std::cerr << spec_.name << ": warning: " << msg << '\n';
+    if (verbosity_ >= 1) {
+        progress_interrupt();
+        std::cerr << spec_.name << ": warning: " << msg << '\n';
+    }
 }
 
 std::string help_text(const Spec& spec) {
@@ -349,20 +360,27 @@ int run(int argc, char** argv, const Spec& spec, const std::function<int(Context
             return kExitOk;
         }
         Context ctx(spec, std::move(args), command);
+        // Progress is for a person at a terminal: never in a log file or a pipe, nor with -q.
+        set_progress_enabled(isatty(STDERR_FILENO) && !ctx.quiet());
         return body(ctx);
     } catch (const UsageError& e) {
+        progress_interrupt();
         std::cerr << tool << ": error: " << e.what() << "\n";
         return kExitUsage;
     } catch (const DataError& e) {
+        progress_interrupt();
         std::cerr << tool << ": error: " << e.what() << "\n";
         return kExitData;
     } catch (const NumericalError& e) {
+        progress_interrupt();
         std::cerr << tool << ": error: " << e.what() << "\n";
         return kExitRuntime;
     } catch (const std::bad_alloc&) {
+        progress_interrupt();
         std::cerr << tool << ": error: out of memory\n";
         return kExitRuntime;
     } catch (const std::exception& e) {
+        progress_interrupt();
         std::cerr << tool << ": error: " << e.what() << "\n";
         return kExitRuntime;
     }

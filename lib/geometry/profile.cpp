@@ -168,6 +168,15 @@ void validate(Profile& p, std::vector<std::string>* notes) {
     if (static_cast<int>(keep.size()) != p.size()) remap(p, keep);
     if (p.size() < 3)
         throw DataError(src + ": a section needs at least 3 distinct vertices, got " + std::to_string(p.size()));
+    // A section reaches the axis along an edge on r = 0 (an axle's centre line); a single
+    // vertex on it would be a cone tip, where the harmonic fields have no regular limit.
+    for (int i = 0; i < p.size(); ++i) {
+        auto r = [&](int k) { return p.vertices[static_cast<size_t>((k + p.size()) % p.size())].r; };
+        if (r(i) == 0 && r(i - 1) != 0 && r(i + 1) != 0)
+            throw DataError(src + ": " + where(p, i) +
+                            ": touches the axis at a single point; a section reaching the axis needs an edge on "
+                            "r = 0 there");
+    }
     const double ext = p.extent();
     // Collinear iff every vertex is on the line through v0 and the vertex farthest from it.
     size_t far = 0;

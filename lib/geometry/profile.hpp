@@ -58,7 +58,8 @@ Profile parse_profile(std::istream& in, const std::string& source, const ParseOp
 // Checks a polygon and normalises it: at least 3 distinct vertices (consecutive duplicates
 // removed), finite coordinates, r >= 0, not all on one line, simple (CGAL), non-zero area,
 // counter-clockwise (reversed if needed, named indices remapped). DataError naming the
-// source lines. Points on the axis (r = 0) are accepted.
+// source lines. Points on the axis (r = 0) are accepted on an edge along it (a solid
+// shaft); a lone vertex touching the axis (a cone tip) is refused.
 void validate(Profile& p, std::vector<std::string>* notes = nullptr);
 
 // The plausibility check of the coordinates' size: DataError suggesting --units when the

@@ -9,6 +9,7 @@
 #include <assimp/Exporter.hpp>
 #include <assimp/scene.h>
 #include <cctype>
+#include <cstdint>
 #include <memory>
 #include <stdexcept>
 
@@ -45,7 +46,7 @@ const char* assimp_format(const std::string& ext) {
     return nullptr;
 }
 
-std::unique_ptr<aiScene> make_scene(const mesh::SolidMesh& m, const SurfaceTriangles& s) {
+std::unique_ptr<aiScene> make_scene(const mesh::SolidMesh& m, const SurfaceTriangles& s, const std::vector<MorphTarget>& targets) {
     auto scene = std::make_unique<aiScene>();  // owns (and deletes) everything below
     scene->mRootNode = new aiNode("wheel");
     scene->mRootNode->mMeshes = new unsigned[1]{0};
@@ -72,7 +73,74 @@ std::unique_ptr<aiScene> make_scene(const mesh::SolidMesh& m, const SurfaceTrian
         mesh->mFaces[f].mIndices = new unsigned[3];
         for (int c = 0; c < 3; ++c) mesh->mFaces[f].mIndices[c] = static_cast<unsigned>(s.triangles(f, c));
     }
+    if (!targets.empty()) {
+        // Targets hold absolute positions; the glTF exporter stores their differences
+        // from the base mesh (the morph displacements).
+        mesh->mNumAnimMeshes = static_cast<unsigned>(targets.size());
+        mesh->mAnimMeshes = new aiAnimMesh*[targets.size()];
+        for (size_t t = 0; t < targets.size(); ++t) {
+            auto* am = new aiAnimMesh();
+            mesh->mAnimMeshes[t] = am;
+            am->mName = aiString(targets[t].name);
+            am->mWeight = 0.0f;
+            am->mNumVertices = mesh->mNumVertices;
+            am->mVertices = new aiVector3D[s.nodes.size()];
+            for (size_t v = 0; v < s.nodes.size(); ++v) {
+                const auto p = m.nodes.row(s.nodes[v]) + targets[t].displacement.row(s.nodes[v]);
+                am->mVertices[v] = aiVector3D(static_cast<ai_real>(p(0)), static_cast<ai_real>(p(1)), static_cast<ai_real>(p(2)));
+            }
+        }
+        mesh->mMethod = aiMorphingMethod_MORPH_RELATIVE;
+    }
     return scene;
+}
+
+// assimp 5.2's glTF 2 exporter writes the morph targets but neither their names nor the
+// mesh's default weights. Viewers (Blender, three.js, assimp's own importer) take target
+// names from the mesh's extras.targetNames, so they are added to the mesh's JSON here.
+std::string with_target_names(const std::string& json, const std::vector<MorphTarget>& targets) {
+    // Pretty (.gltf) or compact (.glb) JSON.
+    std::string anchor = "\"name\": \"wheel_surface\",";
+    if (json.find(anchor) == std::string::npos) anchor = "\"name\":\"wheel_surface\",";
+    const auto at = json.find(anchor);
+    if (at == std::string::npos || json.find(anchor, at + 1) != std::string::npos)
+        throw std::runtime_error("glTF export: cannot find the mesh to name its morph targets in assimp's output");
+    std::string names, weights;
+    for (const auto& t : targets) {
+        for (char c : t.name)
+            if (c == '"' || c == '\\' || static_cast<unsigned char>(c) < 0x20)
+                throw UsageError("morph target name '" + t.name + "': no quotes, backslashes or control characters");
+        names += (names.empty() ? "\"" : ", \"") + t.name + "\"";
+        weights += weights.empty() ? "0" : ", 0";
+    }
+    std::string out = json;
+    out.insert(at + anchor.size(), " \"extras\": {\"targetNames\": [" + names + "]}, \"weights\": [" + weights + "],");
+    return out;
+}
+
+std::uint32_t get_u32(const std::string& b, size_t at) {
+    std::uint32_t v = 0;
+    for (int k = 3; k >= 0; --k) v = (v << 8) | static_cast<unsigned char>(b[at + static_cast<size_t>(k)]);
+    return v;
+}
+
+void put_u32(std::string& b, size_t at, std::uint32_t v) {
+    for (int k = 0; k < 4; ++k) b[at + static_cast<size_t>(k)] = static_cast<char>((v >> (8 * k)) & 0xff);
+}
+
+// A .glb is a 12-byte header (magic, version, total length), then chunks (length, type,
+// data): the JSON chunk first, padded with spaces to 4 bytes.
+std::string glb_with_target_names(const std::string& glb, const std::vector<MorphTarget>& targets) {
+    if (glb.size() < 20 || glb.compare(0, 4, "glTF") != 0 || glb.compare(16, 4, "JSON") != 0)
+        throw std::runtime_error("glTF export: assimp's .glb does not start with a JSON chunk");
+    const std::uint32_t len = get_u32(glb, 12);
+    if (20 + static_cast<size_t>(len) > glb.size()) throw std::runtime_error("glTF export: assimp's .glb JSON chunk is truncated");
+    std::string json = with_target_names(glb.substr(20, len), targets);
+    while (json.size() % 4) json += ' ';
+    std::string out = glb.substr(0, 20) + json + glb.substr(20 + len);
+    put_u32(out, 8, static_cast<std::uint32_t>(out.size()));
+    put_u32(out, 12, static_cast<std::uint32_t>(json.size()));
+    return out;
 }
 
 }  // namespace
@@ -141,12 +209,21 @@ const std::vector<std::string>& surface_extensions() {
     return e;
 }
 
-std::vector<std::pair<std::string, std::string>> surface_files(const std::string& path, const mesh::SolidMesh& m) {
+std::vector<std::pair<std::string, std::string>> surface_files(const std::string& path, const mesh::SolidMesh& m,
+                                                               const std::vector<MorphTarget>& targets) {
     const std::string ext = lower_extension(path);
     const char* format = assimp_format(ext);
     if (!format) throw UsageError("surface export " + path + ": unknown extension '" + ext + "'");
+    if (!targets.empty() && ext != ".gltf" && ext != ".glb")
+        throw UsageError("surface export " + path + ": morph targets need .gltf or .glb");
+    for (const auto& t : targets) {
+        if (t.displacement.rows() != m.num_nodes())
+            throw UsageError("morph target " + t.name + ": " + std::to_string(t.displacement.rows()) + " rows for " +
+                             std::to_string(m.num_nodes()) + " nodes");
+        if (!t.displacement.allFinite()) throw DataError("morph target " + t.name + " has a non-finite value");
+    }
     const SurfaceTriangles s = boundary_triangles(m);
-    const auto scene = make_scene(m, s);
+    const auto scene = make_scene(m, s, targets);
 
     // The base name (without directory and extension) names the companion files: a .gltf
     // refers to its buffer as "<base>.bin".
@@ -161,6 +238,8 @@ std::vector<std::pair<std::string, std::string>> surface_files(const std::string
     std::vector<std::pair<std::string, std::string>> files;
     for (const aiExportDataBlob* b = blob; b; b = b->next) {
         std::string bytes(static_cast<const char*>(b->data), b->size);
+        if (b == blob && !targets.empty())
+            bytes = ext == ".glb" ? glb_with_target_names(bytes, targets) : with_target_names(bytes, targets);
         if (b == blob) files.emplace_back(path, std::move(bytes));
         else files.emplace_back(dir + b->name.C_Str(), std::move(bytes));
     }

@@ -4,7 +4,8 @@
 //
 // Boundary faces are the element faces used by one element only, oriented outwards.
 // H8: each quadrilateral face -> 2 triangles; H20: each 8-node face -> 6 triangles
-// through its edge nodes (so the curved faces are followed).
+// through its edge nodes (so the curved faces are followed). The triangles come face by
+// face: an H8 face's two triangles are consecutive, (c0, c1, c2) then (c0, c2, c3).
 #pragma once
 #include "mesh/solid_mesh.hpp"
 
@@ -24,9 +25,18 @@ SurfaceTriangles boundary_triangles(const mesh::SolidMesh& mesh);
 // Extensions handled here (lower case, with the dot).
 const std::vector<std::string>& surface_extensions();
 
+// A deformation of the surface for viewers: glTF morph target (aiAnimMesh), shown as a
+// slider per target in Blender and web viewers (weight 0 = undeformed, 1 = deformed).
+struct MorphTarget {
+    std::string name;
+    Eigen::MatrixX3d displacement;  // per node of the solid mesh [m], Cartesian
+};
+
 // The file(s) of the surface export to `path`, as (path, bytes): the main file first, then
 // any companion (the .bin of a .gltf, next to it). UsageError for an extension not in
-// surface_extensions(); std::runtime_error if assimp fails.
-std::vector<std::pair<std::string, std::string>> surface_files(const std::string& path, const mesh::SolidMesh& mesh);
+// surface_extensions(), or morph targets for a format other than .gltf/.glb (or sized
+// wrong); std::runtime_error if assimp fails.
+std::vector<std::pair<std::string, std::string>> surface_files(const std::string& path, const mesh::SolidMesh& mesh,
+                                                               const std::vector<MorphTarget>& targets = {});
 
 }  // namespace ew::io

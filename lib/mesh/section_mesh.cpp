@@ -53,6 +53,11 @@ void put_section_mesh(io::MatFile& file, const SectionMesh& m, const std::string
     file.set(prefix + "contact_node", one_based({m.contact_node}));
     file.set(prefix + "R0", Eigen::MatrixXd(Eigen::MatrixXd::Constant(1, 1, m.R0)));
     file.set(prefix + "profile", dense(m.profile));
+    if (m.is_wheelset()) {
+        file.set(prefix + "tread_nodes_2", one_based(m.tread_nodes_2));
+        file.set(prefix + "flange_back_nodes_2", one_based(m.flange_back_nodes_2));
+        file.set(prefix + "contact_node_2", one_based({m.contact_node_2}));
+    }
 }
 
 SectionMesh get_section_mesh(const io::MatFile& f, const std::string& prefix) {
@@ -97,6 +102,20 @@ SectionMesh get_section_mesh(const io::MatFile& f, const std::string& prefix) {
                         std::to_string(prof.cols()));
     if (!prof.allFinite()) throw DataError(prefix + "profile: non-finite coordinate");
     m.profile = prof;
+    if (f.has(prefix + "contact_node_2")) {
+        auto c2 = index_set(f, prefix + "contact_node_2", n);
+        if (c2.size() != 1)
+            throw DataError(prefix + "contact_node_2: expected one node number, got " + std::to_string(c2.size()));
+        m.contact_node_2 = c2[0];
+        if (std::abs(m.R0 - m.nodes(m.contact_node_2, 1)) > 1e-9 * m.R0)
+            throw DataError(prefix + "contact_node_2: its radius " + std::to_string(m.nodes(m.contact_node_2, 1)) +
+                            " m is not R0 = " + std::to_string(m.R0) + " m (both wheels roll on R0)");
+        m.tread_nodes_2 = index_set(f, prefix + "tread_nodes_2", n);
+        m.flange_back_nodes_2 = index_set(f, prefix + "flange_back_nodes_2", n);
+    } else {
+        for (const char* v : {"tread_nodes_2", "flange_back_nodes_2"})
+            if (f.has(prefix + v)) throw DataError(prefix + v + ": given without " + prefix + "contact_node_2");
+    }
     return m;
 }
 

@@ -12,6 +12,11 @@
 //   contact_node   1x1 int64: the nominal contact point (taping line)
 //   R0             1x1 double: nominal rolling radius [m] (r of the contact node)
 //   profile        P x 2 double: the validated boundary polygon (z, r) [m], CCW
+// A wheelset (two wheels on an axle) adds its second wheel's sets; a single wheel's file
+// has none of them (and stays byte-identical). The sets above are then the first (right,
+// z > 0) wheel's, so every single-contact consumer keeps working:
+//   tread_nodes_2, flange_back_nodes_2   int64 columns, as above, left wheel (z < 0)
+//   contact_node_2                       1x1 int64: its nominal contact point (same R0)
 #pragma once
 #include "io/matfile.hpp"
 
@@ -35,6 +40,12 @@ struct SectionMesh {
     int contact_node = -1;
     double R0 = 0.0;                                    // [m]
     Eigen::MatrixX2d profile;                           // (z, r) [m]
+    // Second wheel of a wheelset; contact_node_2 = -1 (and empty sets) for a single wheel.
+    std::vector<int> tread_nodes_2;
+    std::vector<int> flange_back_nodes_2;
+    int contact_node_2 = -1;
+
+    bool is_wheelset() const { return contact_node_2 >= 0; }
 
     int num_nodes() const { return static_cast<int>(nodes.rows()); }
     int num_elements() const { return static_cast<int>(elements.rows()); }

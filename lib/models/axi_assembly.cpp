@@ -2,6 +2,7 @@
 
 #include "core/errors.hpp"
 #include "fe/axi_integrators.hpp"
+#include "models/axis_regularity.hpp"
 #include "models/prestress.hpp"
 
 #include <algorithm>
@@ -116,6 +117,26 @@ void geometric_values(Values& v, const Pattern& p, const std::vector<fe::Element
         add(p, v, static_cast<int>(e), fe::geometric_stiffness(g[e], h, sigma[e], static_cast<int>(e)));
 }
 
+// The prestress of a section that reaches the axis: u1 must satisfy the h = 0 regularity
+// (V_r = 0 on the axis; V_theta is unloaded anyway). Those DOFs are decoupled (their row
+// and column replaced by their own diagonal, load zero), which keeps the DOF layout that
+// solve_centrifugal expects.
+Eigen::VectorXd centrifugal_on_axis(const mesh::SectionMesh& mesh, const io::SparseReal& K0, const Eigen::VectorXd& c,
+                                    const io::SparseReal& M) {
+    std::vector<char> fixed(static_cast<size_t>(K0.rows()), 0);
+    for (int a : axis_nodes(mesh)) fixed[static_cast<size_t>(3 * a)] = 1;
+    io::SparseReal Kc = K0;
+    for (int j = 0; j < Kc.outerSize(); ++j)
+        for (io::SparseReal::InnerIterator it(Kc, j); it; ++it)
+            if ((fixed[static_cast<size_t>(it.row())] || fixed[static_cast<size_t>(j)]) && it.row() != j)
+                it.valueRef() = 0.0;
+    Kc.prune(0.0);
+    Eigen::VectorXd cc = c;
+    for (size_t i = 0; i < fixed.size(); ++i)
+        if (fixed[i]) cc[static_cast<Eigen::Index>(i)] = 0.0;
+    return solve_centrifugal(Kc, cc, M);
+}
+
 }  // namespace
 
 std::vector<int> parse_harmonics(const std::string& text) {
@@ -165,10 +186,6 @@ void check_axi_mesh(const mesh::SectionMesh& m) {
         if (!std::isfinite(r) || !std::isfinite(m.nodes(a, 0)))
             throw DataError("node " + std::to_string(a + 1) + " has a non-finite coordinate");
         if (r < 0) throw DataError("node " + std::to_string(a + 1) + " has r < 0 (" + std::to_string(r) + " m)");
-        if (r == 0)
-            throw DataError("node " + std::to_string(a + 1) +
-                            " is on the axis (r = 0): axis regularity conditions are not supported yet by "
-                            "--model axi");
     }
 }
 
@@ -231,7 +248,7 @@ AxiMatrices assemble_axi(const mesh::SectionMesh& mesh, const Material& material
     stiffness_values(vk0, pat, geo, D, 0);
     io::SparseReal K0;
     finish(pat, vk0, K0);
-    out.u1 = solve_centrifugal(K0, out.c, out.M);
+    out.u1 = axis_nodes(mesh).empty() ? solve_centrifugal(K0, out.c, out.M) : centrifugal_on_axis(mesh, K0, out.c, out.M);
     const auto sigma = prestress_at_gauss_points(mesh, material, out.u1);
 
     std::vector<int> hs(harmonics.begin(), harmonics.end());

@@ -15,8 +15,8 @@ constexpr int kMaxHarmonic = 200;
 std::vector<int> parse_harmonics(const std::string& text);
 
 // DataError unless the mesh can be used by the axisymmetric model: elements present,
-// connectivity in range, every node strictly off the axis (regularity conditions on
-// r = 0 are not implemented yet).
+// connectivity in range, finite coordinates, no node at r < 0 (nodes on the axis r = 0
+// are regular: models/axis_regularity.hpp).
 void check_axi_mesh(const mesh::SectionMesh& mesh);
 
 // Builds M, SC, Mj, B1, c, u1 and, per harmonic, K, Kg, B2, Gs, Ks (axi_matrices.hpp).

@@ -2,6 +2,7 @@
 
 #include "core/errors.hpp"
 #include "core/parallel.hpp"
+#include "core/progress.hpp"
 #include "fe/material.hpp"
 #include "fe/solid_integrators.hpp"
 #include "models/prestress3d.hpp"
@@ -166,11 +167,14 @@ Fe3dMatrices assemble_fe3d(const mesh::SolidMesh& mesh, const Material& material
     // Pass 1: the speed-independent kernels, K and c.
     Values vm(nz, 0.0), vg(nz, 0.0), vb1(nz, 0.0), vb2(nz, 0.0), vk(9 * nz, 0.0);
     out.c = Eigen::VectorXd::Zero(nd);
+    Progress pass1("assemble: elements", mesh.num_elements());
     parallel_for(tasks, threads, [&](int t, int) {
         const auto [b0, b1] = ranges[static_cast<size_t>(t)];
         std::vector<int> elems;
         elements_of(pat, b0, b1, elems);
         for (int e : elems) {
+            // An element is visited by every task holding one of its nodes: count it once.
+            if (mesh.elements(e, 0) >= b0 && mesh.elements(e, 0) < b1) pass1.step();
             const fe::SolidGeometry g = fe::solid_geometry(mesh, e);
             const fe::SolidKernels k = fe::solid_kernels(g, material.rho, e);
             const fe::SolidDofMatrix K = fe::solid_stiffness(g, material, e);
@@ -209,16 +213,21 @@ Fe3dMatrices assemble_fe3d(const mesh::SolidMesh& mesh, const Material& material
     Values().swap(vk);
     Values().swap(vm);
     Values().swap(vg);
+    pass1.finish();
 
+    Progress prestate("assemble: centrifugal prestate (factorising K)");
     out.u1 = solve_centrifugal_3d(out.K, out.c, out.M, mesh);
+    prestate.finish();
 
     // Pass 2: the initial-stress kernel of sigma(u1).
     Values vkg(nz, 0.0);
+    Progress pass2("assemble: elements (initial stress)", mesh.num_elements());
     parallel_for(tasks, threads, [&](int t, int) {
         const auto [b0, b1] = ranges[static_cast<size_t>(t)];
         std::vector<int> elems;
         elements_of(pat, b0, b1, elems);
         for (int e : elems) {
+            if (mesh.elements(e, 0) >= b0 && mesh.elements(e, 0) < b1) pass2.step();
             const fe::SolidGeometry g = fe::solid_geometry(mesh, e);
             const fe::GaussStresses sigma =
                 fe::solid_stress_at_gauss_points(g, material, solid_element_dofs(mesh, e, out.u1), e);

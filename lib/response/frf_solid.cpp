@@ -2,12 +2,13 @@
 #include "response/frf.hpp"
 
 #include "core/errors.hpp"
-#include "core/parallel.hpp"
 #include "core/units.hpp"
 #include "response/frf_common.hpp"
 #include "response/solid_point.hpp"
 
-#include <Eigen/SparseLU>
+#include "solve/blas_guard.hpp"
+
+#include <Eigen/UmfPackSupport>
 #include <cstdio>
 
 namespace ew::response {
@@ -15,8 +16,8 @@ namespace ew::response {
 namespace {
 using Cplx = std::complex<double>;
 using SparseC = Eigen::SparseMatrix<Cplx, Eigen::ColMajor, int>;
-// A complex LU of the 3-D wheel costs about 2 GB at 30,000 DOF with Eigen's SparseLU; above
-// this the reduced Model 2 of the same mesh is the way (and is exact to its basis).
+// The direct solve is a reference for small meshes: one complex LU (UMFPACK) per frequency.
+// Above this the reduced Model 2 of the same mesh is the way.
 constexpr Eigen::Index kMaxDirectDofs = 60000;
 }  // namespace
 
@@ -49,23 +50,26 @@ FrfResult frf_solid(const models::Fe3dMatrices& m, const FrfSpec& spec) {
     r.freq_hz = Eigen::Map<const Eigen::VectorXd>(freqs.data(), N);
     r.H = Eigen::MatrixXcd::Zero(N, 9);
     const io::SparseReal Kt = m.K + spec.Omega * spec.Omega * m.Ks;
-    parallel_for(static_cast<int>(N), spec.threads, [&](int k, int) {
+    const Eigen::MatrixXcd EfC = Ef.cast<Cplx>();
+    // UMFPACK calls the (serial, not thread-safe) BLAS: one frequency at a time.
+    for (Eigen::Index k = 0; k < N; ++k) {
         const double w = units::hz_to_rad(freqs[static_cast<size_t>(k)]);
         const double g = spec.damping.factor(w);  // at rest the material frequency is w
         SparseC D = (Kt - w * w * m.M).cast<Cplx>() + Cplx(0, 2.0 * w * spec.Omega) * m.G.cast<Cplx>();
         if (g != 0) D += Cplx(0, g) * m.K.cast<Cplx>();
-        Eigen::SparseLU<SparseC, Eigen::COLAMDOrdering<int>> lu(D);
+        std::lock_guard<std::mutex> lock(solve::blas_mutex());
+        Eigen::UmfPackLU<SparseC> lu(D);
         if (lu.info() != Eigen::Success)
             throw NumericalError("frf: the 3-D dynamic stiffness is singular at " + std::to_string(freqs[static_cast<size_t>(k)]) +
                                  " Hz (an undamped resonance: add damping)");
-        const Eigen::MatrixXcd X = lu.solve(Ef.cast<Cplx>());
+        const Eigen::MatrixXcd X = lu.solve(EfC);
         const Eigen::Matrix3cd H = Er.transpose().cast<Cplx>() * X;
         for (int a = 0; a < 3; ++a)
             for (int b = 0; b < 3; ++b) r.H(k, 3 * a + b) = H(a, b);
-    });
+    }
     check_finite(r);
     char line[200];
-    std::snprintf(line, sizeof line, "Model 1, direct sparse LU of the %ld-DOF 3-D system at every frequency (grid not refined)",
+    std::snprintf(line, sizeof line, "Model 1, direct sparse LU (UMFPACK) of the %ld-DOF 3-D system at every frequency (grid not refined)",
                   static_cast<long>(n));
     r.method = line;
     return r;

@@ -68,7 +68,7 @@ expect 3 "empty" -- "$A" < /dev/null
 printf 'hello\n' > text.txt
 expect 3 "not a MAT-file" -- "$A" < text.txt
 printf '0 0\n20 0\n20 100\n0 100\n' | "$P" --profile - > axis.mat || fail "axis mesh not made"
-expect 3 "is on the axis (r = 0)" -- "$A" < axis.mat
+"$A" < axis.mat > axis.axi.mat || fail "a section reaching the axis (a solid cylinder) was refused"
 
 # Usage errors: exit 2.
 expect 2 "unknown option" -- "$A" --bogus
@@ -90,8 +90,8 @@ expect 3 "got kind" -- "$A" -i wheel.axi.mat -o bad1.mat
 [ -e bad1.mat ] && fail "wrong kind left bad1.mat behind"
 expect 2 "--harmonics" -- "$A" --harmonics 9:1 -i mesh.mat -o bad2.mat
 [ -e bad2.mat ] && fail "usage error left bad2.mat behind"
-expect 3 "on the axis" -- "$A" -i axis.mat -o bad3.mat
-[ -e bad3.mat ] && fail "axis error left bad3.mat behind"
+expect 3 "not a MAT-file" -- "$A" -i text.txt -o bad3.mat
+[ -e bad3.mat ] && fail "data error left bad3.mat behind"
 ls -a | grep -q 'bad[123]' && fail "temporary -o files left: $(ls -a)"
 
 # --help and every example in it.

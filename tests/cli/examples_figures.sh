@@ -1,27 +1,92 @@
 #!/bin/bash
-# The paper's Figs. 5-8 as Makefile.examples makes them, on a coarse wheel (the same rules as
-# the paper-size run, smaller by its variables): the figures are PNGs and nothing partial is
-# left; Fig. 5's branch table pairs every branch of Model 2 with one of Model 3 and holds the
+# The paper's whole section-3 study as Makefile.examples makes it with no target, on a coarse
+# wheel (the same rules as the paper-size run, smaller by its variables): the figures are PNGs
+# and nothing partial is left; results/README.md lists every file with the commands that made
+# it, and refuses a file that no rule made; the mode table pairs every mode of Model 1 and of
+# Model 3 once; Table 1 from tracks (the script that makes Model 2's) gives campbell --table's
+# on Model 3, and Model 2's holds its roots at 300 km/h; the receptance at speed peaks at the
+# backward and forward frequencies of Table 1; Fig. 5's branch table pairs every branch of Model 2 with one of Model 3 and holds the
 # frequencies that campbell gives at the last speed; the c-d event is a round-off crossing on
 # the perfect wheel and a veering on the lobed one, and the zoomed tracks show it by
 # themselves (the perfect pair changes order, the lobed pair never does and stays at least
 # the event's gap apart); the zoom is centred on the events table's speeds; Fig. 8's orbits
 # are those of the two tracks; a failing gnuplot leaves no PNG.
 . "$(dirname "$0")/lib.sh"
-require profile2mesh extrude3d assemble modes campbell mactrack orbits matinfo
+require profile2mesh extrude3d assemble modes campbell mactrack orbits matinfo couplingmap modeshapes frf
 : "${EW_SRC:?EW_SRC must name the source root}"
 command -v gnuplot > /dev/null || { echo "FAIL: no gnuplot"; exit 1; }
 
 N=40
 MK=(make -f "$EW_SRC/Makefile.examples" R=r SHARE="$EW_SRC/share/eulerwheel" SECTION='--size 35' SECTORS=24
     SPEEDS=0:300:50 VEER_SPEEDS=0:1000:25 ZOOM_N=$N)
-"${MK[@]}" -j2 fig5 fig6 fig7 fig8 > make.out 2>&1 || { fail "make fig5 fig6 fig7 fig8"; tail -n 15 make.out; finish; }
+"${MK[@]}" -j2 > make.out 2>&1 || { fail "make (the whole study)"; tail -n 15 make.out; finish; }
 
-for f in fig5 fig6 fig7 fig8; do
-    [ "$(head -c 4 r/$f.png | tail -c 3)" = PNG ] && pass || fail "r/$f.png is not a PNG"
+for f in campbell coupling fig3 fig3-b fig3-c fig3-d fig3-e fig3-f fig5 fig6 fig7 fig8 frf-model3 frf-model3-zoom frf-model2 frf-model2-zoom; do
+    [ "$(head -c 4 r/$f.png 2> /dev/null | tail -c 3)" = PNG ] && pass || fail "r/$f.png is not a PNG"
 done
+[ -s r/modes.vtu ] && grep -q '<VTKFile' r/modes.vtu && pass || fail "r/modes.vtu is not a VTK file"
+[ "$(head -c 4 r/modes.glb 2> /dev/null)" = glTF ] && pass || fail "r/modes.glb is not a binary glTF"
 left=$(ls r | grep '\.tmp' || true)
 [ -z "$left" ] && pass || fail "temporary files left in results: $left"
+
+# ---- results/README.md: every file, once, with its commands --------------------------------
+[ -s r/README.md ] && pass || fail "no r/README.md"
+ls r | grep -vx README.md | sort > files.txt
+sed -n 's/^| \[`\([^`]*\)`\](\1) | .* |$/\1/p' r/README.md | sort > listed.txt
+diff files.txt listed.txt > /dev/null && pass || { fail "README.md does not list exactly the files of results/:"; diff files.txt listed.txt | head -5; }
+[ "$(grep -c '^### `' r/README.md)" = "$(grep -c '' files.txt)" ] && pass || fail "README.md: not one command section per file"
+# The commands are those of the rules, as run: Table 1's, the 3-D mesh's pipe.
+awk '/^### `table1.tsv`/ { on = 1 } on && /^campbell --table --speed 300 --fmax 5000 -i r\/wheel.axi.mat -o r\/table1.tsv$/ { ok = 1 }
+     on && /^### `table1-vs/ { exit } END { exit !ok }' r/README.md && pass || fail "README.md: table1.tsv's command is not the rule's"
+grep -qx 'extrude3d --sectors 24 -i r/wheel.mesh.mat | assemble --model fe3d -o r/wheel.fe3d.mat' r/README.md && pass ||
+    fail "README.md: wheel.fe3d.mat's command is not the rule's"
+grep -q '^The whole study, from an empty directory to this README: \*\*[0-9]* min [0-9]* s\*\* ([0-9]* s), `make -j2`' r/README.md && pass ||
+    fail "README.md: no wall time of the study: $(grep -A1 '^## Wall' r/README.md | tail -1)"
+grep -qx '    SECTORS=24' r/README.md && pass || fail "README.md: the parameters are not listed"
+# A file that no rule made, or a rule that says nothing of its file: the README refuses it.
+touch r/stray.txt
+expect_exit 1 "^results-readme: r/stray.txt: no record of the rule that made it" -- \
+    bash "$EW_SRC/share/eulerwheel/scripts/results-readme.sh" r 1
+rm r/stray.txt
+cp r/.log/modes.tsv modes.log && awk 'NR == 2 { print ""; next } { print }' modes.log > r/.log/modes.tsv
+expect_exit 1 "^results-readme: r/modes.tsv: its rule says nothing about it: add about/modes.tsv" -- \
+    bash "$EW_SRC/share/eulerwheel/scripts/results-readme.sh" r 1
+cp modes.log r/.log/modes.tsv
+
+# ---- Fig. 3: the mode table, Model 1 beside Model 3 -----------------------------------------
+header_is r/modes-3d-vs-axi.tsv fig3 h nc family rank model1_hz model1_modes model1_multiplicity model1_h_fraction \
+    model3_hz model3_multiplicity diff_pct
+# Each elastic mode below 5 kHz of either model is in one row (a 3-D pair in one), the
+# difference is Model 1 - Model 3 in % of Model 3, and the letters are those of fig3-modes.tsv.
+awk -F'\t' 'FNR == 1 { file++; next }
+    file == 1 && $5 != "rigid" && $2 < 5000 && !($7 > 0 && $7 < $1) { want1[sprintf("%.2f", $2)]++ }
+    file == 2 && $5 != "rigid" { want3[sprintf("%.2f", $2)]++ }
+    file == 3 { if ($6 != "-") got1[$6]++; if ($10 != "-") got3[$10]++
+                if ($6 != "-" && $10 != "-") { d = 100 * ($6 - $10) / $10 - $12; if (d > 0.006 || d < -0.006) print "diff: " $0 }
+                if ($1 != "-") letters = letters $1 }
+    END { for (f in want1) if (got1[f] != want1[f]) print "Model 1 " f " Hz: " got1[f] + 0 " rows"
+          for (f in got1) if (!(f in want1) && f < 5000) print "Model 1 " f " Hz: not a mode"
+          for (f in want3) if (got3[f] != want3[f]) print "Model 3 " f " Hz: " got3[f] + 0 " rows"
+          if (length(letters) != 5) print "letters: " letters }' \
+    r/wheel.fe3d-modes.tsv r/modes.tsv r/modes-3d-vs-axi.tsv > modetable.err
+[ ! -s modetable.err ] && pass || { fail "modes-3d-vs-axi.tsv:"; head -5 modetable.err; }
+awk -F'\t' 'NR == FNR { l[$2] = l[$2] "," $1; next } FNR > 1 && $1 != "-" && ("," $7) != l[$1] { print $1 ": modes " $7 ", fig3-modes.tsv " l[$1] }' \
+    r/fig3-modes.tsv r/modes-3d-vs-axi.tsv > letters.err
+[ ! -s letters.err ] && pass || { fail "modes-3d-vs-axi.tsv: Fig. 3 letters"; head -3 letters.err; }
+
+# ---- Table 1 at 300 km/h ----------------------------------------------------------------------
+# The script that makes Model 2's table from its tracks, run on Model 3's tracks, gives what
+# campbell --table gives (there the pairs come from MAC against the modes at rest).
+R0=$(matinfo --dump --var R0 r/campbell.mat | tail -n 1)
+if awk -v speed=300 -v R0="$R0" -f "$EW_SRC/share/eulerwheel/scripts/table1-tracks.awk" r/tracks.tsv > t3.tsv 2> t3.err; then
+    same_bytes t3.tsv r/table1.tsv "table1-tracks.awk on Model 3's tracks against campbell --table"
+else
+    fail "table1-tracks.awk on r/tracks.tsv:"; show t3.err
+fi
+header_is r/table1-model2.tsv omega_n_hz h nc family backward_hz backward_formula_hz backward_diff_pct forward_hz forward_formula_hz forward_diff_pct
+header_is r/table1-model2-vs-paper.tsv h rank ours_omega_n_hz ours_backward_hz ours_forward_hz ours_backward_diff_pct ours_forward_diff_pct \
+    paper_omega_n_hz paper_backward_hz paper_forward_hz paper_backward_diff_pct paper_forward_diff_pct omega_n_diff_pct \
+    backward_diff_pct_vs_paper forward_diff_pct_vs_paper
 
 # ---- Fig. 5: the branch table ------------------------------------------------------------
 header_is r/fig5-branches.tsv h direction nc family rank freq_model2_hz freq_model3_hz diff_hz rel_diff
@@ -34,6 +99,16 @@ awk_check "fig5-branches: every branch below 4 kHz in both models, diff = Model 
 campbell --speed 300 --tsv -i r/wheel.modal.mat > m2.tsv 2> /dev/null && campbell --speed 300 --tsv -i r/wheel.axi.mat > m3.tsv 2> /dev/null ||
     fail "campbell at 300 km/h"
 roots() { awk -F'\t' -v c="$2" 'NR > 1 && $8 != "rigid" { printf "%.3f\n", $c }' "$1" | sort -g; }
+# Model 2's Table 1: its waves are roots of campbell at 300 km/h (of their h and direction), its
+# formula omega_n -+ h Omega with campbell's Omega.
+awk -F'\t' 'FNR == 1 { file++; next }
+    file == 1 && $4 != "standing" { root[$3 " " $4 " " sprintf("%.2f", $5)] = 1; Om = $2 / (2 * atan2(0, -1)) }
+    file == 2 { n++
+                if ($5 != "-" && !(($2 " backward " $5) in root)) print "backward " $5 " Hz, h " $2 ": not a root"
+                if ($8 != "-" && !(($2 " forward " $8) in root)) print "forward " $8 " Hz, h " $2 ": not a root"
+                d = $1 - $2 * Om - $6; e = $1 + $2 * Om - $9; if (d * d > 1e-4 || e * e > 1e-4) print "formula: " $0 }
+    END { if (n < 10) print n " rows" }' m2.tsv r/table1-model2.tsv > t1m2.err
+[ ! -s t1m2.err ] && pass || { fail "table1-model2.tsv against campbell at 300 km/h:"; head -5 t1m2.err; }
 diff <(roots m2.tsv 5) <(awk -F'\t' 'NR > 1 && $6 != "-" { print $6 }' r/fig5-branches.tsv | sort -g) > /dev/null && pass ||
     fail "fig5-branches: Model 2 column differs from campbell at 300 km/h"
 diff <(roots m3.tsv 5) <(awk -F'\t' 'NR > 1 && $7 != "-" { print $7 }' r/fig5-branches.tsv | sort -g) > /dev/null && pass ||
@@ -84,6 +159,26 @@ for p in a:$lobed_a b:$lobed_b; do
         { d = $1 - $3; if (d < 0) d = -d; if (d > 1e-5 * $3 || $2 != $4) print "orbit " $1 " km/h " $2 " Hz, track " $3 " km/h " $4 " Hz" }
         END { if (NR != '"$N"') print NR " orbits" }'
 done
+
+# ---- the receptance at the contact point ----------------------------------------------------
+# At 300 km/h |H_rr| of Model 3 peaks (a local maximum within 1 Hz) at the backward and forward
+# frequencies of Table 1's first radial mode of h >= 2, and no more at its frequency at rest.
+for f in frf-model3-0kmh frf-model3-300kmh frf-model2-0kmh frf-model2-300kmh; do
+    [ "$(head -n 1 r/$f.tsv | cut -f1-5)" = "$(printf 'freq_hz\trr_mag\trr_phase_deg\trr_re\trr_im')" ] && pass || fail "r/$f.tsv: header"
+done
+read -r fn fb ff < <(awk -F'\t' 'NR > 1 && $2 >= 2 && $4 == "radial" { print $1, $5, $8; exit }' r/table1.tsv)
+peaks() { awk -F'\t' 'NR > 1 { if (n >= 2 && pm > ppm && pm > $2) print pf; ppm = pm; pm = $2; pf = $1; n++ }' "$1"; }
+peaks r/frf-model3-300kmh.tsv > p300.txt
+near() { awk -v f="$1" '{ d = $1 - f; if (d * d <= 1) ok = 1 } END { exit !ok }' "$2"; }
+near "$fb" p300.txt && near "$ff" p300.txt && ! near "$fn" p300.txt && pass ||
+    fail "frf-model3-300kmh: peaks of |H_rr| near $fb and $ff Hz (not $fn): $(awk -v a="$fb" -v b="$ff" '$1 > a - 50 && $1 < b + 50' p300.txt | paste -sd' ')"
+peaks r/frf-model3-0kmh.tsv > p0.txt
+near "$fn" p0.txt && pass || fail "frf-model3-0kmh: no peak of |H_rr| near $fn Hz"
+# frf.gp refuses a table without the axial term, and leaves no figure.
+cut -f1-5 r/frf-model3-0kmh.tsv > rr-only.tsv
+gnuplot -e "in0='rr-only.tsv'; in1='r/frf-model3-300kmh.tsv'; out='x.png'" "$EW_SRC/share/eulerwheel/gnuplot/frf.gp" > gp.out 2>&1 &&
+    fail "frf.gp drew a table without zz_mag" || pass
+grep -q "^frf.gp: rr-only.tsv: no data in column zz_mag" gp.out && [ ! -e x.png ] && pass || { fail "frf.gp on a table without zz_mag:"; show gp.out; }
 
 # ---- failures ------------------------------------------------------------------------------
 # A gnuplot that fails leaves neither the figure nor its temporary.

@@ -38,6 +38,74 @@ awk -F'\t' 'NR == FNR { if (FNR > 1) f[$1] = $2; next }
     END { if (n < 20) print "only " n " elastic modes compared" }' m.tsv py_modal.txt > modal.err
 [ ! -s modal.err ] && pass || { fail "Model 2's K read by python:"; show modal.err; }
 
+# The examples built on the reader: modes_table.py, campbell_plot.py, frf_plot.py.
+# same_table DESC A B: the tables A (an example's) and B (a tool's TSV) have the same shape
+# and text fields; numbers agree to 1e-9 relative, or to half a unit of B's last printed
+# digit where B prints fewer digits (frf --tsv: phases to 1e-6 deg).
+same_table() {
+    local desc=$1 a=$2 b=$3 out
+    out=$(awk -F'\t' '
+        function abs(x) { return x < 0 ? -x : x }
+        function number(x) { return x ~ /^[-+]?([0-9]+[.]?[0-9]*|[.][0-9]+)([eE][-+]?[0-9]+)?$/ }
+        function half_ulp(y,   m, e, d) {  # half a unit in the last place printed
+            e = 0; m = y
+            if (match(y, /[eE]/)) { e = substr(y, RSTART + 1) + 0; m = substr(y, 1, RSTART - 1) }
+            d = index(m, ".") ? length(m) - index(m, ".") : 0
+            return 0.5 * 10 ^ (e - d) * (1 + 1e-9)
+        }
+        NR == FNR { n[FNR] = NF; for (i = 1; i <= NF; i++) v[FNR, i] = $i; rows = FNR; next }
+        { if (n[FNR] != NF) { print "line " FNR ": " n[FNR] " fields vs " NF; next }
+          for (i = 1; i <= NF; i++) {
+              x = v[FNR, i]; y = $i
+              if (x == y) continue
+              if (number(x) && number(y)) {
+                  d = abs(x - y); t = 1e-9 * (abs(x) > abs(y) ? abs(x) : abs(y)); h = half_ulp(y)
+                  if (d <= t || d <= h) continue
+              }
+              if (++bad <= 6) print "line " FNR " field " i ": " x " vs " y
+          } }
+        END { if (FNR != rows) print rows " lines vs " FNR; if (rows < 2) print "only " rows " lines" }' "$a" "$b" 2>&1)
+    if [ -n "$out" ]; then fail "$desc:"; echo "$out" | sed 's/^/    /'; else pass; fi
+}
+
+ex="$EW_SRC/share/eulerwheel/examples"
+run_ok "python: modes_table.py" -- "$py" "$ex/modes_table.py" m.mat && cp run.out py_table.txt
+cut -f 1-6 m.tsv > tsv_table.txt
+same_bytes py_table.txt tsv_table.txt "modes_table.py vs modes --tsv (6 columns)"
+run_ok "python: modes_table.py --fmax" -- "$py" "$ex/modes_table.py" m.mat --fmax 1000 && cp run.out py_table_1000.txt
+awk -F'\t' 'NR == 1 || $2 < 1000' tsv_table.txt > tsv_table_1000.txt
+same_bytes py_table_1000.txt tsv_table_1000.txt "modes_table.py --fmax 1000 vs modes --tsv below 1000 Hz"
+run_ok "python: campbell_plot.py" -- "$py" "$ex/campbell_plot.py" c.mat && awk 'NR > 1' run.out | sort > py_plot_roots.txt
+same_bytes py_plot_roots.txt tsv_roots.txt "campbell_plot.py roots vs campbell --tsv"
+run_ok "python: campbell_plot.py --h 2" -- "$py" "$ex/campbell_plot.py" c.mat --h 2 && awk 'NR > 1' run.out | sort > py_h2.txt
+awk -F'\t' '$2 == 2' tsv_roots.txt > tsv_h2.txt
+[ -s tsv_h2.txt ] && pass || fail "campbell --tsv has no h = 2 root to compare"
+same_bytes py_h2.txt tsv_h2.txt "campbell_plot.py --h 2 vs the h = 2 rows of campbell --tsv"
+if "$py" -c 'import matplotlib' 2> /dev/null; then
+    run_ok "python: campbell_plot.py --png" -- "$py" "$ex/campbell_plot.py" c.mat --png c.png
+    [ "$(head -c 4 c.png 2> /dev/null | od -An -tx1 | tr -d ' \n')" = 89504e47 ] && pass || fail "campbell_plot.py wrote no PNG"
+else
+    # Without matplotlib a plot asked for is an error saying what is missing, not a silent no-op.
+    expect_exit '[1-9][0-9]*' 'needs matplotlib' -- "$py" "$ex/campbell_plot.py" c.mat --png c.png
+    no_file c.png
+fi
+if [ -x "$EW_BIN/frf" ]; then
+    if frf -i mm.mat -o r.mat 2> frf.err && frf --tsv -i mm.mat -o r.tsv 2>> frf.err; then
+        for t in zz tr; do
+            run_ok "python: frf_plot.py --term $t" -- "$py" "$ex/frf_plot.py" r.mat --term $t && awk 'NR > 2' run.out > py_frf_$t.txt
+            awk -F'\t' -v t=$t -v OFS='\t' 'NR == 1 { for (i = 1; i <= NF; i++) c[$i] = i; next }
+                { print $1, $c[t "_mag"], $c[t "_phase_deg"], $c[t "_re"], $c[t "_im"] }' r.tsv > tsv_frf_$t.txt
+            same_table "frf_plot.py $t vs frf --tsv" py_frf_$t.txt tsv_frf_$t.txt
+        done
+        expect_exit '[1-9][0-9]*' "no term 'xy'" -- "$py" "$ex/frf_plot.py" r.mat --term xy
+    else
+        fail "frf on the modal matrices:"; show frf.err
+    fi
+else
+    note "no frf tool in $EW_BIN: frf_plot.py untested"
+fi
+expect_exit '[1-9][0-9]*' 'is not a modes container' -- "$py" "$ex/modes_table.py" c.mat
+
 # Unix manners: | head ends quietly.
 "$py" "$script" c.mat 2> head.err | head -n 2 > /dev/null
 [ ! -s head.err ] && pass || { fail "python example | head wrote to stderr:"; show head.err; }

@@ -215,13 +215,15 @@ TEST_P(Identities, SameBytesWhateverTheThreadCount) {
 
 INSTANTIATE_TEST_SUITE_P(Q4Q8, Identities, ::testing::Values(mesh::ElementType::Q4, mesh::ElementType::Q8));
 
-TEST(AxiAssembly, RefusesNodesOnTheAxis) {
-    const auto m = mesh::structured_rectangle({0, 0.1, 0.0, 0.3}, 2, 2, mesh::ElementType::Q4);
+TEST(AxiAssembly, RefusesNodesAcrossTheAxis) {
+    // r = 0 is a regular axis (models/axis_regularity.hpp); r < 0 is no solid of revolution.
+    auto m = mesh::structured_rectangle({0, 0.1, 0.0, 0.3}, 2, 2, mesh::ElementType::Q4);
+    m.nodes(0, 1) = -0.01;
     try {
         models::assemble_axi(m, kSteel, {0}, Stiffening::Prestress, Kinematics::Exact);
-        FAIL() << "accepted a node on the axis";
+        FAIL() << "accepted a node at r < 0";
     } catch (const DataError& e) {
-        EXPECT_NE(std::string(e.what()).find("node 1 is on the axis (r = 0)"), std::string::npos) << e.what();
+        EXPECT_NE(std::string(e.what()).find("node 1 has r < 0"), std::string::npos) << e.what();
     }
 }
 

@@ -22,6 +22,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 
 using namespace ew;
 using response::FrfMethod;
@@ -201,4 +202,81 @@ TEST(FrfAxi, HalfPowerBandwidthIsTheLossFactorInTheMaterialFrame) {
         EXPECT_NEAR(q.bandwidth_hz, expect, 0.1 * expect) << "wave h " << q.h << " at " << q.freq_hz << " Hz";
     }
     (void)beta;
+}
+
+namespace {
+
+// The same section revolved into 48 H20 sectors; Model 3 sums the harmonics they carry (0..24).
+constexpr int kSectors = 48;
+
+const models::AxiMatrices& axi_to_12() {
+    static const models::AxiMatrices m = [] {
+        std::vector<int> hs;
+        for (int h = 0; h <= kSectors / 2; ++h) hs.push_back(h);
+        return models::assemble_axi(section(), kSteel, hs, models::Stiffening::Prestress, models::Kinematics::Exact, 2);
+    }();
+    return m;
+}
+
+const models::Fe3dMatrices& solid() {
+    static const models::Fe3dMatrices m =
+        models::assemble_fe3d(mesh::revolve(section(), kSectors), kSteel, models::Stiffening::Prestress, 2);
+    return m;
+}
+
+// Model 2 on the 3-D modes below 6 kHz (three times the band compared).
+const models::ModalMatrices& modal() {
+    static const models::ModalMatrices m = [] {
+        const analysis::SolidModes sm = analysis::solid_modes(solid(), 6000, 2);
+        io::MatFile f = io::make_container("modes", "SI", {"modes", "test"}, nullptr);
+        analysis::put_solid_modes(f, sm, solid());
+        const models::ModalBasis b = models::get_modal_basis(f, "test");
+        return models::assemble_modal(solid(), b, models::select_below(b, 6000), 2);
+    }();
+    return m;
+}
+
+}  // namespace
+
+TEST(FrfModels, Model1AndModel2AgreeWithModel3OnTheSameSection) {
+    // Cross receptances between a rim point and a point of the side face 45 degrees round,
+    // between resonances, at rest (damped) and at 600 km/h (undamped: Model 1's material
+    // damping at speed is refused). The models differ by Model 1's mesh in theta and, for
+    // Model 2, by the modes left out of its basis (no static correction): 1-3 %.
+    const Eigen::Vector3d force(0.03, 0.3, M_PI / 4);
+    for (double Omega : {0.0, kOmega}) {
+        FrfSpec s = spec(Omega, {300, 900}, FrfMethod::Direct, Omega == 0 ? hysteretic(2e-3) : undamped());
+        s.point = kRim;
+        s.force_point = force;
+        const FrfResult m3 = response::frf_axi(axi_to_12(), s);
+        const FrfResult m1 = response::frf_solid(solid(), s);
+        s.method = FrfMethod::Reduced;
+        const FrfResult m2 = response::frf_modal(modal(), s);
+        std::printf("Omega %.1f rad/s: Model 1 vs 3 %.2e, Model 2 vs 1 %.2e\n", Omega, rel_diff(m1.H, m3.H), rel_diff(m2.H, m1.H));
+        EXPECT_LT(rel_diff(m1.H, m3.H), 0.03) << "Model 1 vs 3, Omega " << Omega;
+        EXPECT_LT(rel_diff(m2.H, m1.H), 0.04) << "Model 2 vs 1, Omega " << Omega;
+        // And the speed changes them by more than that (the comparison is not blind to it).
+        if (Omega > 0) {
+            FrfSpec rest = spec(0, {300, 900}, FrfMethod::Direct, undamped());
+            rest.point = kRim;
+            rest.force_point = force;
+            EXPECT_GT(rel_diff(response::frf_axi(axi_to_12(), rest).H, m3.H), 0.1);
+        }
+    }
+}
+
+TEST(FrfModels, Model2ReciprocityAndDeterminism) {
+    const std::vector<double> f = {250, 800, 1600};
+    auto between = [&](double Omega, const Eigen::Vector3d& resp, const Eigen::Vector3d& force, int threads) {
+        FrfSpec s = spec(Omega, f, FrfMethod::Reduced, response::make_damping("modal", "", "", ""));
+        s.point = resp;
+        s.force_point = force;
+        s.threads = threads;
+        return response::frf_modal(modal(), s).H;
+    };
+    const Eigen::Vector3d other(0.03, 0.3, M_PI / 4);
+    EXPECT_LT(rel_diff(between(0, kRim, other, 2), transposed_terms(between(0, other, kRim, 2))), 1e-9);
+    const Eigen::MatrixXcd fwd = between(kOmega, kRim, other, 2);
+    EXPECT_LT(rel_diff(fwd, transposed_terms(between(-kOmega, other, kRim, 2))), 1e-9);
+    EXPECT_TRUE(fwd == between(kOmega, kRim, other, 1)) << "threads change the result";
 }

@@ -3,6 +3,7 @@
 #include "core/errors.hpp"
 #include "geometry/builtin_wheel.hpp"
 #include "geometry/section_mesher.hpp"
+#include "geometry/wheelset.hpp"
 #include "io/container.hpp"
 #include "mesh/section_mesh.hpp"
 
@@ -40,8 +41,8 @@ g::Profile text_profile(ew::cli::Context& ctx, const g::ParseOptions& po, std::v
 int main(int argc, char** argv) {
     ew::cli::Spec spec;
     spec.name = "profile2mesh";
-    spec.purpose = "mesh a wheel cross-section (built-in wheel or text profile) with quadrilaterals";
-    spec.synopsis = "profile2mesh [--wheel NAME | -i FILE | --profile FILE|-] [--size MM] [--order 1|2] [-o FILE]";
+    spec.purpose = "mesh a wheel or wheelset cross-section (built-in, or a text profile) with quadrilaterals";
+    spec.synopsis = "profile2mesh [--wheel NAME | --wheelset NAME | -i FILE | --profile FILE|-] [--size MM] [--order 1|2] [-o FILE]";
     spec.description =
         "  Writes a section-mesh container (SI units, m): nodes (z, r), Q4 or Q8 elements\n"
         "  counter-clockwise in (z, r), the running-surface nodes, the flange-back nodes, the\n"
@@ -51,13 +52,20 @@ int main(int argc, char** argv) {
         "  (--profile - reads stdin); otherwise the built-in wheel --wheel NAME, read from\n"
         "  share/eulerwheel/wheels/NAME.wheel (default paper853: an 853 mm monobloc wheel with an\n"
         "  S1002 tread, see that directory's README.md). stdin is never read implicitly.\n"
+        "  --wheelset NAME: two wheels pressed on an axle (and optional brake discs), from\n"
+        "  share/eulerwheel/wheelsets/NAME.wheelset (standard: two paper853 wheels, 1360 mm\n"
+        "  back to back, on a 2180 mm passenger axle); z = 0 at the mid-plane, the section reaches\n"
+        "  the axis. The right half is meshed and mirrored (exactly symmetric); the right wheel's\n"
+        "  sets are the usual ones, the left wheel's are tread_nodes_2, flange_back_nodes_2 and\n"
+        "  contact_node_2.\n"
         "\n"
         "  Text profile: one vertex 'z r' per line (mm, or m with --units m), '#' comments,\n"
         "  blank lines ignored; the polygon closes itself (repeating the first vertex is fine),\n"
         "  either orientation. 'arc ZC RC' between two vertices makes that edge the minor\n"
         "  circular arc centred at (ZC, RC) (after the last vertex: the closing edge).\n"
         "  'contact Z R' names the contact point (it must lie on the boundary). The profile must\n"
-        "  be a simple polygon with r >= 0 (points on the axis are accepted).\n"
+        "  be a simple polygon with r >= 0; it may reach the axis along an edge on r = 0 (a\n"
+        "  solid shaft or disk), not at a single vertex.\n"
         "  Running surface of a text profile: the longest chain of edges along which z decreases\n"
         "  counter-clockwise (outward normal pointing away from the axis) through the outermost\n"
         "  vertex. Contact point without a 'contact' line: the outermost-radius point of that\n"
@@ -72,6 +80,7 @@ int main(int argc, char** argv) {
         "  -v prints nodes, elements, DOF, min angle and min scaled Jacobian.";
     spec.options = {
         {"wheel", 0, "NAME", "built-in wheel (share/eulerwheel/wheels/NAME.wheel)", "paper853"},
+        {"wheelset", 0, "NAME", "built-in wheelset (share/eulerwheel/wheelsets/NAME.wheelset), e.g. standard", ""},
         {"profile", 0, "FILE", "read a text profile from FILE ('-' = stdin); same as -i FILE", ""},
         {"units", 0, "mm|m", "units of a text profile's coordinates", "mm"},
         {"size", 0, "MM", "target element edge length in mm", fmt(g::kDefaultSizeMm)},
@@ -80,6 +89,7 @@ int main(int argc, char** argv) {
     spec.examples = {
         {"profile2mesh > wheel.mesh.mat", "the built-in 853 mm wheel, paper-size Q4 mesh (345 nodes)"},
         {"profile2mesh --order 2 --size 8 | matinfo", "a finer Q8 mesh, summarised"},
+        {"profile2mesh --wheelset standard -v > wheelset.mesh.mat", "two paper853 wheels on a standard axle"},
         {"printf '0 100\\n20 100\\n20 400\\n0 400\\n' > disk.txt && profile2mesh -i disk.txt -o disk.mesh.mat",
          "a flat annular disk 20 mm thick from r = 100 to 400 mm"},
         {"printf '0 0.3\\n0.1 0.3\\n0.1 0.4\\narc 0.05 0.35\\n0 0.4\\n' | profile2mesh --profile - --units m -v > crown.mesh.mat",
@@ -93,6 +103,8 @@ int main(int argc, char** argv) {
             throw ew::UsageError("give the text profile with -i FILE or --profile FILE, not both");
         if (from_text && a.given("wheel"))
             throw ew::UsageError("--wheel and a text profile (-i/--profile) exclude each other");
+        if (a.given("wheelset") && (from_text || a.given("wheel")))
+            throw ew::UsageError("--wheelset excludes --wheel and a text profile (-i/--profile)");
         if (!from_text && a.given("units"))
             throw ew::UsageError("--units applies to text profiles (-i/--profile); built-in wheels are in mm");
         const double size = a.real("size", 0.05, 1000.0) * 1e-3;
@@ -101,7 +113,12 @@ int main(int argc, char** argv) {
 
         std::vector<std::string> notes;
         g::Profile prof;
-        if (from_text) {
+        g::WheelsetProfile ws;
+        const bool wheelset = a.given("wheelset");
+        if (wheelset) {
+            ws = g::builtin_wheelset(a.str("wheelset"), spacing);
+            prof = ws.full;
+        } else if (from_text) {
             g::ParseOptions po;
             po.units = a.choice("units", {"mm", "m"}) == "m" ? g::LengthUnit::m : g::LengthUnit::mm;
             po.arc_spacing = spacing;
@@ -115,7 +132,7 @@ int main(int argc, char** argv) {
         mo.size = size;
         mo.type = order == 2 ? ew::mesh::ElementType::Q8 : ew::mesh::ElementType::Q4;
         g::MeshReport rep;
-        ew::mesh::SectionMesh m = g::mesh_section(prof, mo, &rep);
+        ew::mesh::SectionMesh m = wheelset ? g::mesh_wheelset(ws, mo, &rep) : g::mesh_section(prof, mo, &rep);
 
         ctx.detail(prof.source + ": " + std::to_string(prof.size()) + " profile vertices, area " +
                    fmt(prof.area() * 1e6, "%.6g") + " mm^2, R0 = " + fmt(m.R0 * 1e3, "%.6g") + " mm");
@@ -126,6 +143,10 @@ int main(int argc, char** argv) {
         ctx.detail(std::to_string(m.tread_nodes.size()) + " tread nodes, " + std::to_string(m.flange_back_nodes.size()) +
                    " flange-back nodes, contact node " + std::to_string(m.contact_node + 1) + " at z = " +
                    fmt(m.nodes(m.contact_node, 0) * 1e3, "%.6g") + " mm");
+        if (m.is_wheelset())
+            ctx.detail("second wheel: " + std::to_string(m.tread_nodes_2.size()) + " tread nodes, contact node " +
+                       std::to_string(m.contact_node_2 + 1) + " at z = " +
+                       fmt(m.nodes(m.contact_node_2, 0) * 1e3, "%.6g") + " mm");
 
         ew::io::MatFile file = ew::io::make_container("section-mesh", "SI: m", ctx.provenance());
         ew::mesh::put_section_mesh(file, m);

@@ -1,0 +1,103 @@
+#include "analysis/shape_export.hpp"
+
+#include "analysis/orbit.hpp"
+#include "io/export_text.hpp"
+
+#include <cmath>
+#include <cstdio>
+
+namespace ew::analysis {
+namespace {
+
+// Largest displacement over a cycle at each node.
+Eigen::MatrixXd peak_per_node(const ShapeField& f) {
+    Eigen::MatrixXd mag(f.re.rows(), 1);
+    for (Eigen::Index i = 0; i < f.re.rows(); ++i) {
+        if (!f.complex) {
+            mag(i) = f.re.row(i).norm();
+            continue;
+        }
+        Eigen::Vector3cd x;
+        x.real() = f.re.row(i).transpose();
+        x.imag() = f.im.row(i).transpose();
+        mag(i) = orbit_of(x).semi_major;
+    }
+    return mag;
+}
+
+void append_row(std::string& o, const Eigen::MatrixX3d& x0, const Eigen::MatrixX3d& u, int node) {
+    for (int c = 0; c < 3; ++c) {
+        io::text::append_real(o, x0(node, c) + u(node, c));
+        o += '\t';
+    }
+    io::text::append_real(o, u.row(node).norm());
+    for (int c = 0; c < 3; ++c) {
+        o += '\t';
+        io::text::append_real(o, x0(node, c));
+    }
+    o += '\n';
+}
+
+}  // namespace
+
+std::vector<io::PointField> vtu_shape_fields(const ShapeSet& s) {
+    std::vector<io::PointField> out;
+    for (const auto& f : s.shapes) {
+        if (f.complex) {
+            out.push_back({f.name + "_re", f.re});
+            out.push_back({f.name + "_im", f.im});
+        } else {
+            out.push_back({f.name, f.re});
+        }
+        out.push_back({f.name + "_mag", peak_per_node(f)});
+    }
+    return out;
+}
+
+std::vector<io::MorphTarget> morph_targets(const ShapeSet& s, double phase) {
+    std::vector<io::MorphTarget> out;
+    for (const auto& f : s.shapes) out.push_back({f.name, displacement_at_phase(f, phase)});
+    return out;
+}
+
+std::string shape_title(const ShapeField& f) {
+    char buf[200];
+    if (f.complex)
+        std::snprintf(buf, sizeof buf, "root %d: %g km/h, %.1f Hz, h = %d, %s %s", f.number, f.speed_kmh, f.freq_hz, f.h,
+                      f.direction > 0 ? "forward" : f.direction < 0 ? "backward" : "standing", f.family.c_str());
+    else
+        std::snprintf(buf, sizeof buf, "mode %d: %.1f Hz, h = %d, %s", f.number, f.freq_hz, f.h, f.family.c_str());
+    return buf;
+}
+
+std::string surface_tsv(const mesh::SolidMesh& m, const ShapeField& f, double phase) {
+    const io::SurfaceTriangles s = io::boundary_triangles(m);
+    const Eigen::MatrixX3d u = displacement_at_phase(f, phase);
+    const Eigen::MatrixX3d& x0 = m.nodes;
+    std::string o;
+    o.reserve(static_cast<size_t>(s.triangles.rows()) * 4 * 120 + 512);
+    o += "# modeshapes surface: " + f.name + "\n";
+    o += "# title: " + shape_title(f) + "\n";
+    char buf[128];
+    std::snprintf(buf, sizeof buf, "# peak_displacement_m: %.6g  phase_deg: %g\n", peak_displacement(f), phase * 180.0 / M_PI);
+    o += buf;
+    o += "# x\ty\tz\tu_mag\tx0\ty0\tz0\n";
+    auto node = [&](Eigen::Index t, int c) { return s.nodes[static_cast<size_t>(s.triangles(t, c))]; };
+    auto face = [&](int a, int b, int c, int d) {
+        // 2 x 2 grid: scan (a, b), scan (d, c), so the quad's corners run a b c d.
+        append_row(o, x0, u, a);
+        append_row(o, x0, u, b);
+        o += '\n';
+        append_row(o, x0, u, d);
+        append_row(o, x0, u, c);
+        o += "\n\n";
+    };
+    const bool quads = m.type == mesh::SolidType::H8;
+    for (Eigen::Index t = 0; t < s.triangles.rows(); t += quads ? 2 : 1) {
+        if (quads) face(node(t, 0), node(t, 1), node(t, 2), node(t + 1, 2));
+        else face(node(t, 0), node(t, 1), node(t, 2), node(t, 2));
+    }
+    return o;
+}
+
+}  // namespace ew::analysis

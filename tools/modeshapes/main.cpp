@@ -1,0 +1,138 @@
+// modeshapes: mode shapes of a modes, campbell or tracks container as files people look at
+// (ParaView .vtu, glTF morph targets for Blender and web viewers, gnuplot surface tables).
+#include "analysis/shape_export.hpp"
+#include "analysis/shape_fields.hpp"
+#include "cli/atomic_file.hpp"
+#include "cli/ranges.hpp"
+#include "cli/tool.hpp"
+#include "core/errors.hpp"
+#include "io/container.hpp"
+#include "io/export_surface.hpp"
+#include "io/export_vtu.hpp"
+#include "io/file_extension.hpp"
+
+#include <cerrno>
+#include <cmath>
+#include <cstdio>
+#include <cstring>
+#include <stdexcept>
+#include <unistd.h>
+
+using namespace ew;
+
+namespace {
+
+// Writes the files (companions first, the main file last) each atomically; a failure
+// removes those already written, so that nothing is left behind.
+void write_all(const std::vector<std::pair<std::string, std::string>>& files) {
+    for (const auto& f : files) {
+        const auto slash = f.first.find_last_of('/');
+        const std::string dir = slash == std::string::npos ? "." : (slash == 0 ? "/" : f.first.substr(0, slash));
+        if (access(dir.c_str(), W_OK | X_OK) != 0) throw std::runtime_error("cannot write " + f.first + ": " + std::strerror(errno));
+    }
+    std::vector<std::string> done;
+    try {
+        for (size_t k = files.size(); k-- > 0;) {
+            cli::write_file_atomically(files[k].first, files[k].second);
+            done.push_back(files[k].first);
+        }
+    } catch (...) {
+        for (const auto& p : done) std::remove(p.c_str());
+        throw;
+    }
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+    cli::Spec spec;
+    spec.name = "modeshapes";
+    spec.purpose = "mode shapes as files to look at: ParaView .vtu, glTF morph targets, gnuplot surfaces";
+    spec.synopsis = "modeshapes [-i MODES|CAMPBELL|TRACKS] [--modes LIST | --track N] [--scale M] -o FILE.{vtu,gltf,glb,tsv}";
+    spec.description =
+        "  Input: a modes container of Model 1 (fe3d) or Model 3 (axi), a campbell container of any model\n"
+        "  (fe3d, modal: shapes Phi z, axi) or a tracks container of mactrack (--track N: the roots of track N).\n"
+        "  Model 3's section fields are revolved onto a 3-D mesh of --sectors sectors (the extrude3d mesh):\n"
+        "  a mode of harmonic h >= 1 is shown as the standing shape Re(W exp(i h theta)), W = (V_r, i V_theta,\n"
+        "  V_z); a root as the travelling wave W exp(i h theta) (conjugated for a negative omega).\n"
+        "  --modes takes 1-based mode numbers (modes --tsv rows) or root numbers (campbell --tsv rows):\n"
+        "  3,7,12 or 1:10; default all (at most 200 per file). Every shape is scaled so that its largest\n"
+        "  displacement over a cycle is --scale (default 5 % of the outer radius).\n"
+        "  The format is the -o extension:\n"
+        "    .vtu   the solid mesh, per shape point data: a mode <name> (N x 3, Cartesian, m); a root\n"
+        "           <name>_re and <name>_im (u(t) = re cos wt + im sin wt: ParaView's Warp By Vector, or\n"
+        "           Animate Mode Shapes with both); <name>_mag the largest displacement over a cycle.\n"
+        "    .gltf  (with its .bin next to it) or .glb: the boundary surface with one morph target per\n"
+        "           shape, the displacement at --phase (a slider per shape in Blender and web viewers).\n"
+        "    .tsv   one shape's deformed boundary surface for gnuplot (x y z u_mag x0 y0 z0, a 2 x 2\n"
+        "           grid per face): gnuplot -e \"in='m7.tsv'; out='m7.png'\" share/eulerwheel/gnuplot/modeshape.gp\n"
+        "           renders it (the undeformed wheel faint, the deformed one coloured by |u|).\n"
+        "  --surface-tsv writes the .tsv table to stdout instead. Names tell the shape:\n"
+        "  mode_07_3110.8Hz_h3_radial, root_012_300kmh_1234.5Hz_h3_forward_axial.";
+    spec.options = {
+        {"modes", 0, "LIST", "mode or root numbers (1-based): 3,7,12 or 1:10", "all"},
+        {"track", 0, "N", "the roots of track N of a tracks container", ""},
+        {"sectors", 0, "N", "Model 3: sectors of the 3-D mesh the section is revolved onto", "72"},
+        {"scale", 0, "M", "largest displacement of every shape [m]", "5 % of the outer radius"},
+        {"phase", 0, "DEG", "glTF and .tsv: the phase shown of a root, u = re cos + im sin", "0"},
+        {"surface-tsv", 0, "", "write the .tsv surface table of one shape to stdout", ""},
+    };
+    spec.examples = {
+        {"profile2mesh --size 40 | extrude3d --sectors 24 | assemble --model fe3d | modes --fmax 2000 | "
+         "modeshapes --modes 7:10 -o modes.vtu",
+         "four 3-D modes for ParaView"},
+        {"profile2mesh --size 40 | assemble --harmonics 0:3 | modes --fmax 2000 | modeshapes --sectors 48 -o axi.glb",
+         "the axisymmetric model's modes revolved, as morph targets"},
+        {"profile2mesh --size 40 | assemble --harmonics 2 | modes --fmax 1000 | modeshapes --modes 1 --surface-tsv > m1.tsv",
+         "one mode's deformed surface for share/eulerwheel/gnuplot/modeshape.gp"},
+    };
+    return cli::run(argc, argv, spec, [&](cli::Context& ctx) {
+        const auto& a = ctx.args();
+        const std::string out = a.str("output");
+        const bool to_stdout_tsv = a.flag("surface-tsv");
+        std::string ext;
+        if (to_stdout_tsv) {
+            if (!out.empty() && out != "-") throw UsageError("--surface-tsv writes to stdout: give it or -o FILE, not both");
+            ext = ".tsv";
+        } else {
+            if (out.empty() || out == "-")
+                throw UsageError("give -o FILE.vtu, .gltf, .glb or .tsv (the format is the extension), or --surface-tsv");
+            ext = io::lower_extension(out);
+            if (ext != ".vtu" && ext != ".gltf" && ext != ".glb" && ext != ".tsv")
+                throw UsageError("-o " + out + ": unknown format" + (ext.empty() ? std::string(" (no extension)") : " '" + ext + "'") +
+                                 "; supported: .vtu .gltf .glb .tsv");
+        }
+        if (a.given("track") && a.given("modes")) throw UsageError("give --track N or --modes LIST, not both");
+        analysis::ShapeSelection sel;
+        if (a.given("track")) sel.track = static_cast<int>(a.integer("track", 1, 1000000000));
+        if (a.given("modes")) sel.numbers = cli::parse_int_list(a.str("modes"), "modes", 1, 1000000000);
+        sel.sectors = static_cast<int>(a.integer("sectors", 3, 100000));
+        const double phase = a.real("phase", -1e6, 1e6) * M_PI / 180.0;
+        if (a.given("phase") && ext == ".vtu") throw UsageError("--phase applies to .gltf, .glb and .tsv (a .vtu has re and im)");
+        const double scale = a.given("scale") ? a.real("scale", 0.0, 1e3) : 0.0;
+        if (a.given("scale") && !(scale > 0)) throw UsageError("--scale must be > 0 m; got " + a.str("scale"));
+
+        io::MatFile in = ctx.read_container();
+        const std::string kind = io::expect_kind_of(in, {"modes", "campbell", "tracks"}, ctx.input_name());
+        const std::string model = in.has("model") ? in.text("model") : std::string();
+        if (a.given("sectors") && model != "axi")
+            throw UsageError("--sectors applies to Model 3 (axi) containers; this one is model '" + model + "' with its own mesh");
+        if (sel.track > 0 && !in.has("root_track"))
+            throw DataError(ctx.input_name() + ": not a tracks file (a " + kind + "): run mactrack first");
+        analysis::ShapeSet s = analysis::shape_fields(in, sel);
+        if (ext == ".tsv" && s.shapes.size() != 1)
+            throw UsageError("a .tsv surface holds one shape; " + std::to_string(s.shapes.size()) +
+                             " selected: give --modes N (or a track of one root)");
+        const double peak = scale > 0 ? scale : 0.05 * analysis::outer_radius(s.mesh);
+        analysis::normalise_shapes(s, peak);
+        ctx.detail(std::to_string(s.shapes.size()) + " shapes of a " + kind + " container, model " + s.model + ", " +
+                   std::to_string(s.mesh.num_nodes()) + " nodes, largest displacement " + std::to_string(peak) + " m");
+        if (ext == ".vtu") {
+            ctx.write_text(io::vtu_text(s.mesh, analysis::vtu_shape_fields(s)));
+        } else if (ext == ".tsv") {
+            ctx.write_text(analysis::surface_tsv(s.mesh, s.shapes.front(), phase));
+        } else {
+            write_all(io::surface_files(out, s.mesh, analysis::morph_targets(s, phase)));
+        }
+    });
+}
