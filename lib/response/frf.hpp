@@ -14,7 +14,11 @@
 //    stiffness), M-orthonormalised and diagonalised (Rayleigh-Ritz): a system of about 20
 //    per harmonic, solved densely at every frequency. `direct` solves the sparse system.
 //  Model 2 (frf_modal): the modal matrices in the basis' travelling waves, block by block
-//    (blocks uncoupled by G and Ks), densely at every frequency; the basis is the model.
+//    (blocks uncoupled by G and Ks), densely at every frequency. The modes above the basis
+//    still give their static flexibility, which dominates a point receptance between
+//    resonances: given the 3-D matrices of the basis, it is added at the points,
+//        R = E_r^T [(K - s M)^{-1} - Phi diag(1 / (omega_j^2 - s)) Phi^T] E_f,   s < 0 small,
+//    (the residual flexibility of the mode-acceleration method, at rest).
 //  Model 1 (frf_solid): the sparse 3-D system solved at every frequency (a reference for
 //    small meshes; at the paper's size use Model 2 of the same mesh).
 #pragma once
@@ -49,7 +53,9 @@ struct FrfSpec {
 };
 
 FrfResult frf_axi(const models::AxiMatrices& m, const FrfSpec& spec);
-FrfResult frf_modal(const models::ModalMatrices& m, const FrfSpec& spec);
+// `full`: the fe3d matrices the basis was computed from (their K and M), for the residual
+// flexibility; nullptr: the basis alone.
+FrfResult frf_modal(const models::ModalMatrices& m, const FrfSpec& spec, const models::Fe3dMatrices* full = nullptr);
 FrfResult frf_solid(const models::Fe3dMatrices& m, const FrfSpec& spec);
 
 }  // namespace ew::response

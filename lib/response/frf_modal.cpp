@@ -6,6 +6,7 @@
 #include "core/units.hpp"
 #include "response/frf_common.hpp"
 #include "response/solid_point.hpp"
+#include "solve/sparse_cholesky.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -104,9 +105,29 @@ Eigen::MatrixXcd damping_matrix(const Block& b, double w, double Omega, const Da
     return Cplx(0, 0.5) * (g.asDiagonal() * b.K + b.K * g.asDiagonal());
 }
 
+// The static flexibility of the modes left out of the basis, between two points (3 x 3,
+// cylindrical directions). The shift s keeps K - s M definite on a free wheel; it is small
+// against the basis' top (the truncated modes' terms 1 / (omega^2 - s) ~ 1 / omega^2) and
+// large enough that the rigid modes' 1 / (-s), present in both terms, cancel to 1e-12.
+Eigen::Matrix3d residual_flexibility(const models::ModalMatrices& m, const models::Fe3dMatrices& full, const Eigen::MatrixXd& Ef,
+                                     const Eigen::MatrixXd& Er) {
+    if (full.K.rows() != m.Phi.rows())
+        throw DataError("frf --residual: the fe3d matrices have " + std::to_string(full.K.rows()) + " DOFs, the basis " +
+                        std::to_string(m.Phi.rows()) + ": not the matrices of this basis");
+    const double s = -std::pow(units::hz_to_rad(100.0), 2);
+    solve::SparseCholesky chol;
+    Eigen::MatrixXd X = Ef;
+    chol.factorize(io::SparseReal(full.K - s * full.M));  // (SparseCholesky takes the BLAS lock itself)
+    chol.solve_in_place(X);
+    const Eigen::VectorXd w2 = m.K.diagonal();
+    Eigen::MatrixXd PEf = m.Phi.transpose() * Ef;
+    for (Eigen::Index j = 0; j < PEf.rows(); ++j) PEf.row(j) /= (w2(j) - s);
+    return Er.transpose() * X - (m.Phi.transpose() * Er).transpose() * PEf;
+}
+
 }  // namespace
 
-FrfResult frf_modal(const models::ModalMatrices& m, const FrfSpec& spec) {
+FrfResult frf_modal(const models::ModalMatrices& m, const FrfSpec& spec, const models::Fe3dMatrices* full) {
     FrfResult r;
     r.model = "modal";
     r.speed_kmh = spec.speed_kmh;
@@ -121,8 +142,10 @@ FrfResult frf_modal(const models::ModalMatrices& m, const FrfSpec& spec) {
                         ? mesh::locate_in_solid(m.mesh, (*spec.force_point)(0), (*spec.force_point)(1), (*spec.force_point)(2))
                         : r.response_point;
     const Eigen::Index n = m.Phi.rows();
-    const Eigen::MatrixXd PEf = m.Phi.transpose() * solid_point_vectors(r.force_point, n);
-    const Eigen::MatrixXd PEr = m.Phi.transpose() * solid_point_vectors(r.response_point, n);
+    const Eigen::MatrixXd Ef = solid_point_vectors(r.force_point, n), Er = solid_point_vectors(r.response_point, n);
+    const Eigen::MatrixXd PEf = m.Phi.transpose() * Ef;
+    const Eigen::MatrixXd PEr = m.Phi.transpose() * Er;
+    const Eigen::Matrix3d residual = full ? residual_flexibility(m, *full, Ef, Er) : Eigen::Matrix3d::Zero();
     const WaveBasis wb = wave_basis(m, spec.damping);
     const Eigen::MatrixXcd& U = wb.U;
     const Eigen::MatrixXcd Kt = U.adjoint() * (m.K + spec.Omega * spec.Omega * m.Ks).cast<Cplx>() * U;
@@ -187,10 +210,16 @@ FrfResult frf_modal(const models::ModalMatrices& m, const FrfSpec& spec) {
     });
     r.H = Eigen::MatrixXcd::Zero(N, 9);
     for (const Eigen::MatrixXcd& P : part) r.H += P;
+    for (int a = 0; a < 3; ++a)
+        for (int c = 0; c < 3; ++c) r.H.col(3 * a + c).array() += residual(a, c);
     check_finite(r);
-    char line[300];
-    std::snprintf(line, sizeof line, "Model 2, %ld modal coordinates (travelling waves) in %zu uncoupled blocks of at most %d, solved at every frequency",
-                  static_cast<long>(m.size()), blocks.size(), r.basis_size);
+    char line[400];
+    std::snprintf(line, sizeof line,
+                  "Model 2, %ld modal coordinates (travelling waves) in %zu uncoupled blocks of at most %d, solved at every "
+                  "frequency; %s",
+                  static_cast<long>(m.size()), blocks.size(), r.basis_size,
+                  full ? "plus the static flexibility of the modes above the basis at the points (residual, at rest)"
+                       : "the modes above the basis left out (no residual flexibility)");
     r.method = line;
     return r;
 }

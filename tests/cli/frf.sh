@@ -87,6 +87,16 @@ paste m2.tsv m1.tsv > m21.tsv
 awk_check "Model 2 vs Model 1 at the 2-diameter resonance ($f2 Hz): axial point receptance" m21.tsv 'NR == 1 { next }
     { d = ($36 - $73) ^ 2 + ($37 - $74) ^ 2; if (d > (1e-3 * $71) ^ 2) print "zz: Model 2 " $34 " Model 1 " $71 }'
 
+# Between resonances the point receptance is mostly the flexibility of the modes above the
+# basis: with --residual (the 3-D matrices of the basis) Model 2 = Model 1 within 1 %.
+run_ok "frf on Model 2 with --residual" -- frf --speed 300 --damping none --freq 700,900 --residual f3.mat --tsv -i mm.mat && cp run.out m2r.tsv
+run_ok "frf on Model 1 at speed" -- frf --speed 300 --damping none --freq 700,900 --tsv -i f3.mat && cp run.out m1s.tsv
+paste m2r.tsv m1s.tsv > m21s.tsv
+awk_check "Model 2 + residual vs Model 1 between resonances at 300 km/h (rr, zz)" m21s.tsv 'NR == 1 { next }
+    { for (j = 0; j < 9; j += 8) { a = 2 + 4 * j; b = a + 37; if ($a - $b > 0.01 * $b || $b - $a > 0.01 * $b) print $1 " Hz term " j ": " $a " vs " $b } }'
+expect_exit 2 "--residual applies to modal matrices" -- frf --residual f3.mat -i axi.mat
+expect_exit 3 "not the matrices of this basis" -- frf --residual <(assemble --model fe3d -i <(extrude3d --sectors 12 -i sec.mat 2> /dev/null) 2> /dev/null) --freq 500 -i mm.mat
+
 # Bad input.
 expect_exit 2 "--f '3000:100'" -- frf --f 3000:100 -i axi.mat
 expect_exit 2 "--damping 'foo'" -- frf --damping foo -i axi.mat

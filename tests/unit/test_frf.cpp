@@ -242,7 +242,8 @@ TEST(FrfModels, Model1AndModel2AgreeWithModel3OnTheSameSection) {
     // Cross receptances between a rim point and a point of the side face 45 degrees round,
     // between resonances, at rest (damped) and at 600 km/h (undamped: Model 1's material
     // damping at speed is refused). The models differ by Model 1's mesh in theta and, for
-    // Model 2, by the modes left out of its basis (no static correction): 1-3 %.
+    // Model 2, by the modes left out of its basis: 1-3 %, and a few times less once their
+    // static flexibility (the residual) is added.
     const Eigen::Vector3d force(0.03, 0.3, M_PI / 4);
     for (double Omega : {0.0, kOmega}) {
         FrfSpec s = spec(Omega, {300, 900}, FrfMethod::Direct, Omega == 0 ? hysteretic(2e-3) : undamped());
@@ -252,9 +253,12 @@ TEST(FrfModels, Model1AndModel2AgreeWithModel3OnTheSameSection) {
         const FrfResult m1 = response::frf_solid(solid(), s);
         s.method = FrfMethod::Reduced;
         const FrfResult m2 = response::frf_modal(modal(), s);
-        std::printf("Omega %.1f rad/s: Model 1 vs 3 %.2e, Model 2 vs 1 %.2e\n", Omega, rel_diff(m1.H, m3.H), rel_diff(m2.H, m1.H));
+        const FrfResult m2r = response::frf_modal(modal(), s, &solid());
+        std::printf("Omega %.1f rad/s: Model 1 vs 3 %.2e, Model 2 vs 1 %.2e, with the residual flexibility %.2e\n", Omega,
+                    rel_diff(m1.H, m3.H), rel_diff(m2.H, m1.H), rel_diff(m2r.H, m1.H));
         EXPECT_LT(rel_diff(m1.H, m3.H), 0.03) << "Model 1 vs 3, Omega " << Omega;
         EXPECT_LT(rel_diff(m2.H, m1.H), 0.04) << "Model 2 vs 1, Omega " << Omega;
+        EXPECT_LT(rel_diff(m2r.H, m1.H), 2e-3) << "Model 2 with its residual flexibility vs Model 1, Omega " << Omega;
         // And the speed changes them by more than that (the comparison is not blind to it).
         if (Omega > 0) {
             FrfSpec rest = spec(0, {300, 900}, FrfMethod::Direct, undamped());

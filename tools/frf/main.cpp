@@ -28,8 +28,10 @@ int main(int argc, char** argv) {
         "  Models: axi-matrices (Model 3, the fast path: each signed harmonic -H..H on its non-rotating\n"
         "  modes below --basis-fmax plus the static responses at the points; --method direct solves the\n"
         "  sparse harmonic systems instead), modal-matrices (Model 2: the modal equations block by\n"
-        "  block) and fe3d-matrices (Model 1: the sparse 3-D system at every frequency, --method direct,\n"
-        "  for small meshes and checks).\n"
+        "  block; between resonances a point receptance is mostly the static flexibility of the modes\n"
+        "  above the basis: --residual FE3D adds it from the 3-D matrices of the basis) and\n"
+        "  fe3d-matrices (Model 1: the sparse 3-D system at every frequency, --method direct, for\n"
+        "  small meshes and checks).\n"
         "  Damping, in the material frame (the strain rate d/dt + Omega d_theta: a wave of harmonic s\n"
         "  at w strains the material at w + s Omega): 'modal' (default) loss factors eta_j of the\n"
         "  non-rotating modes by harmonic and family, defaults 2e-2 (h 0), 2e-3 (h 1), 2e-4 (h >= 2),\n"
@@ -58,6 +60,7 @@ int main(int argc, char** argv) {
         {"method", 0, "M", "reduced | direct (Model 3; Model 1 is always direct)", "reduced"},
         {"basis-fmax", 0, "HZ", "Model 3 reduced: non-rotating modes below HZ per harmonic", "2 x the band's top (>= +2 kHz)"},
         {"harmonics", 0, "LIST", "Model 3: the harmonics summed (each as +-h)", "all in the file"},
+        {"residual", 0, "FE3D", "Model 2: the fe3d matrices of its basis, to add the static flexibility of the modes above it", ""},
         {"tsv", 0, "", "print the table instead of the container", ""},
     };
     spec.examples = {
@@ -106,6 +109,8 @@ int main(int argc, char** argv) {
         io::MatFile in = ctx.read_container();
         const std::string kind = io::expect_kind_of(in, {"axi-matrices", "fe3d-matrices", "modal-matrices"}, ctx.input_name());
         const bool axi = kind == "axi-matrices";
+        if (a.given("residual") && kind != "modal-matrices")
+            throw UsageError("--residual applies to modal matrices (Model 2) only");
         if (!axi && (a.given("basis-fmax") || a.given("harmonics")))
             throw UsageError("--basis-fmax and --harmonics apply to axi matrices (Model 3) only");
         if (kind == "modal-matrices" && fs.method == response::FrfMethod::Direct)
@@ -129,7 +134,12 @@ int main(int argc, char** argv) {
         } else if (kind == "modal-matrices") {
             const models::ModalMatrices m = models::get_modal_matrices(in);
             speed(m.mesh.R0);
-            r = response::frf_modal(m, fs);
+            if (a.given("residual")) {
+                const models::Fe3dMatrices full = models::get_fe3d_matrices(ctx.read_container_file(a.str("residual")));
+                r = response::frf_modal(m, fs, &full);
+            } else {
+                r = response::frf_modal(m, fs);
+            }
         } else {
             if (!a.given("method")) fs.method = response::FrfMethod::Direct;
             const models::Fe3dMatrices m = models::get_fe3d_matrices(in);
