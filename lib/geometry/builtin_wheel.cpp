@@ -2,6 +2,7 @@
 
 #include "core/errors.hpp"
 #include "core/paths.hpp"
+#include "geometry/key_value_file.hpp"
 #include "geometry/s1002.hpp"
 
 #include <algorithm>
@@ -14,22 +15,6 @@
 #include <sstream>
 
 namespace ew::geometry {
-namespace {
-
-std::string trim(const std::string& s) {
-    auto a = s.find_first_not_of(" \t\r");
-    if (a == std::string::npos) return "";
-    auto b = s.find_last_not_of(" \t\r");
-    return s.substr(a, b - a + 1);
-}
-
-std::string fmt(double v) {
-    std::ostringstream o;
-    o << v;
-    return o.str();
-}
-
-}  // namespace
 
 WheelDimensions parse_wheel(std::istream& in, const std::string& source) {
     WheelDimensions d;
@@ -41,45 +26,23 @@ WheelDimensions parse_wheel(std::istream& in, const std::string& source) {
         {"rim_inner_radius", &d.rim_inner_radius}, {"rim_z_min", &d.rim_z_min},
         {"rim_z_max", &d.rim_z_max},               {"nominal_radius", &d.nominal_radius},
         {"taping_line_offset", &d.taping_line_offset}};
-    std::map<std::string, int> seen;  // key -> line
-    std::string text;
-    int ln = 0;
-    auto err = [&](int line, const std::string& m) {
-        return DataError(source + ":" + std::to_string(line) + ": " + m);
-    };
-    while (std::getline(in, text)) {
-        ++ln;
-        if (auto h = text.find('#'); h != std::string::npos) text.erase(h);
-        text = trim(text);
-        if (text.empty()) continue;
-        auto eq = text.find('=');
-        if (eq == std::string::npos) throw err(ln, "expected 'key = value', got '" + text + "'");
-        std::string key = trim(text.substr(0, eq)), value = trim(text.substr(eq + 1));
-        if (value.empty()) throw err(ln, "key '" + key + "' has no value");
-        if (seen.count(key)) throw err(ln, "key '" + key + "' given twice (first on line " + std::to_string(seen[key]) + ")");
-        if (key == "tread_profile") {
-            if (value != "s1002") throw err(ln, "tread_profile '" + value + "' is not supported (known: s1002)");
-            d.tread_profile = value;
-        } else if (auto it = numeric.find(key); it != numeric.end()) {
-            char* end = nullptr;
-            double v = std::strtod(value.c_str(), &end);
-            if (end != value.c_str() + value.size() || !std::isfinite(v))
-                throw err(ln, "key '" + key + "': expected a number in mm, got '" + value + "'");
-            *it->second = v;
-        } else {
-            throw err(ln, "unknown key '" + key + "'");
-        }
-        seen[key] = ln;
+    std::vector<std::string> keys{"tread_profile"};
+    for (const auto& [key, place] : numeric) keys.push_back(key);
+    const KeyValues kv(in, source, keys);
+    kv.read_numbers(numeric, "mm");
+    if (kv.has("tread_profile")) {
+        d.tread_profile = kv.value("tread_profile");
+        if (d.tread_profile != "s1002")
+            throw kv.error(kv.line_of("tread_profile"), "tread_profile '" + d.tread_profile + "' is not supported (known: s1002)");
     }
-    if (in.bad()) throw DataError(source + ": read error");
-    for (auto& [key, ptr] : numeric)
-        if (!seen.count(key)) throw DataError(source + ": missing key '" + key + "'");
-    if (!seen.count("tread_profile")) throw DataError(source + ": missing key 'tread_profile'");
+    std::vector<std::string> required(keys.begin() + 1, keys.end());
+    required.push_back("tread_profile");
+    kv.require(required);
 
     // Consistency: each check names the keys so the fix is obvious.
     auto need = [&](bool ok, const std::string& a, double va, const char* rel, const std::string& b, double vb) {
         if (!ok)
-            throw err(seen[a], a + " = " + fmt(va) + " must be " + rel + " " + b + " = " + fmt(vb));
+            throw kv.error(kv.line_of(a), a + " = " + format_number(va) + " must be " + rel + " " + b + " = " + format_number(vb));
     };
     need(d.hub_bore_radius >= 0, "hub_bore_radius", d.hub_bore_radius, ">=", "0", 0);
     need(d.hub_bore_radius < d.hub_outer_radius, "hub_bore_radius", d.hub_bore_radius, "<", "hub_outer_radius", d.hub_outer_radius);

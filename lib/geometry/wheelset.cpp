@@ -2,6 +2,7 @@
 
 #include "core/errors.hpp"
 #include "core/paths.hpp"
+#include "geometry/key_value_file.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -13,22 +14,6 @@
 #include <stdexcept>
 
 namespace ew::geometry {
-namespace {
-
-std::string trim(const std::string& s) {
-    auto a = s.find_first_not_of(" \t\r");
-    if (a == std::string::npos) return "";
-    auto b = s.find_last_not_of(" \t\r");
-    return s.substr(a, b - a + 1);
-}
-
-std::string fmt(double v) {
-    std::ostringstream o;
-    o << v;
-    return o.str();
-}
-
-}  // namespace
 
 WheelsetDimensions parse_wheelset(std::istream& in, const std::string& source) {
     WheelsetDimensions d;
@@ -43,50 +28,28 @@ WheelsetDimensions parse_wheelset(std::istream& in, const std::string& source) {
         {"disc_outer_radius", &c.outer_radius}, {"disc_thickness", &c.thickness},
         {"disc_pitch", &c.pitch}};
     const std::vector<std::string> disc_keys{"disc_inner_radius", "disc_outer_radius", "disc_thickness", "disc_pitch"};
-    std::map<std::string, int> seen;  // key -> line
-    auto err = [&](int line, const std::string& m) { return DataError(source + ":" + std::to_string(line) + ": " + m); };
-    std::string text;
-    int ln = 0;
-    while (std::getline(in, text)) {
-        ++ln;
-        if (auto h = text.find('#'); h != std::string::npos) text.erase(h);
-        text = trim(text);
-        if (text.empty()) continue;
-        auto eq = text.find('=');
-        if (eq == std::string::npos) throw err(ln, "expected 'key = value', got '" + text + "'");
-        std::string key = trim(text.substr(0, eq)), value = trim(text.substr(eq + 1));
-        if (value.empty()) throw err(ln, "key '" + key + "' has no value");
-        if (seen.count(key)) throw err(ln, "key '" + key + "' given twice (first on line " + std::to_string(seen[key]) + ")");
-        if (key == "wheel") {
-            d.wheel = value;
-        } else if (key == "discs") {
-            if (value != "0" && value != "2" && value != "3")
-                throw err(ln, "discs: expected 0, 2 or 3 axle-mounted brake discs, got '" + value + "'");
-            c.count = value[0] - '0';
-        } else if (auto it = numeric.find(key); it != numeric.end()) {
-            char* end = nullptr;
-            double v = std::strtod(value.c_str(), &end);
-            if (end != value.c_str() + value.size() || !std::isfinite(v))
-                throw err(ln, "key '" + key + "': expected a number in mm, got '" + value + "'");
-            *it->second = v;
-        } else {
-            throw err(ln, "unknown key '" + key + "'");
-        }
-        seen[key] = ln;
+    std::vector<std::string> keys{"wheel", "discs"};
+    for (const auto& [key, place] : numeric) keys.push_back(key);
+    const KeyValues kv(in, source, keys);
+    if (kv.has("discs")) {
+        const std::string& v = kv.value("discs");
+        if (v != "0" && v != "2" && v != "3")
+            throw kv.error(kv.line_of("discs"), "discs: expected 0, 2 or 3 axle-mounted brake discs, got '" + v + "'");
+        c.count = v[0] - '0';
     }
-    if (in.bad()) throw DataError(source + ": read error");
-    for (const char* k : {"wheel", "discs"})
-        if (!seen.count(k)) throw DataError(source + ": missing key '" + k + "'");
+    kv.read_numbers(numeric, "mm");
+    kv.require({"wheel", "discs"});
+    d.wheel = kv.value("wheel");
     for (auto& [key, ptr] : numeric) {
         bool is_disc = std::find(disc_keys.begin(), disc_keys.end(), key) != disc_keys.end();
-        if (!seen.count(key) && (!is_disc || c.count > 0))
+        if (!kv.has(key) && (!is_disc || c.count > 0))
             throw DataError(source + ": missing key '" + key + "'" + (is_disc ? " (needed with discs > 0)" : ""));
     }
     auto need = [&](bool ok, const std::string& k, double v, const char* rel, const std::string& b, double vb) {
-        if (!ok) throw err(seen.count(k) ? seen[k] : 0, k + " = " + fmt(v) + " must be " + rel + " " + b + " = " + fmt(vb));
+        if (!ok) throw kv.error(kv.line_of(k), k + " = " + format_number(v) + " must be " + rel + " " + b + " = " + format_number(vb));
     };
     for (auto& [key, ptr] : numeric)
-        if (seen.count(key)) need(*ptr > 0, key, *ptr, ">", "0", 0);
+        if (kv.has(key)) need(*ptr > 0, key, *ptr, ">", "0", 0);
     need(a.journal_radius < a.collar_radius, "journal_radius", a.journal_radius, "<", "collar_radius", a.collar_radius);
     need(a.collar_radius < a.seat_radius, "collar_radius", a.collar_radius, "<", "seat_radius", a.seat_radius);
     need(a.body_radius < a.seat_radius, "body_radius", a.body_radius, "<", "seat_radius", a.seat_radius);
@@ -101,8 +64,8 @@ WheelsetDimensions parse_wheelset(std::istream& in, const std::string& source) {
         need(c.pitch > c.thickness, "disc_pitch", c.pitch, ">", "disc_thickness", c.thickness);
         const double outer = (c.count == 2 ? c.pitch / 2 : c.pitch) + c.thickness / 2;
         if (!(outer < inboard))
-            throw err(seen["disc_pitch"], "disc_pitch = " + fmt(c.pitch) + " puts the outer disc face at z = " +
-                                              fmt(outer) + ", beyond the wheel seat's inner end at z = " + fmt(inboard));
+            throw kv.error(kv.line_of("disc_pitch"), "disc_pitch = " + format_number(c.pitch) + " puts the outer disc face at z = " +
+                                              format_number(outer) + ", beyond the wheel seat's inner end at z = " + format_number(inboard));
     }
     return d;
 }
@@ -113,16 +76,16 @@ WheelsetProfile wheelset_profile(const WheelsetDimensions& d, const WheelDimensi
     const AxleDimensions& a = d.axle;
     const std::string src = name + ".wheelset";
     if (w.hub_bore_radius != a.seat_radius)
-        throw DataError(src + ": seat_radius = " + fmt(a.seat_radius) + " must equal the hub bore radius " +
-                        fmt(w.hub_bore_radius) + " of wheel '" + d.wheel + "' (the hub is pressed on the seat)");
+        throw DataError(src + ": seat_radius = " + format_number(a.seat_radius) + " must equal the hub bore radius " +
+                        format_number(w.hub_bore_radius) + " of wheel '" + d.wheel + "' (the hub is pressed on the seat)");
     const double half_len = a.length / 2, seat_out = half_len - a.journal_length - a.collar_length,
                  seat_in = seat_out - a.seat_length;
     // Wheel coordinate z_w -> wheelset z: the flange back (rim_z_min) at back_to_back / 2.
     const double shift = d.back_to_back / 2 - w.rim_z_min;
     if (!(shift + w.hub_z_min > seat_in && shift + w.hub_z_max < seat_out))
-        throw DataError(src + ": the hub of wheel '" + d.wheel + "' (z " + fmt(shift + w.hub_z_min) + " .. " +
-                        fmt(shift + w.hub_z_max) + ") must lie strictly on the wheel seat (z " + fmt(seat_in) + " .. " +
-                        fmt(seat_out) + "); check back_to_back, seat_length, collar_length, journal_length");
+        throw DataError(src + ": the hub of wheel '" + d.wheel + "' (z " + format_number(shift + w.hub_z_min) + " .. " +
+                        format_number(shift + w.hub_z_max) + ") must lie strictly on the wheel seat (z " + format_number(seat_in) + " .. " +
+                        format_number(seat_out) + "); check back_to_back, seat_length, collar_length, journal_length");
     const Profile wheel = wheel_profile(w, spacing, d.wheel);
     // wheel_profile starts at the bore: vertex 0 = (hub_z_min, bore), 1 = (hub_z_max, bore).
     if (wheel.vertices[0].r != w.hub_bore_radius * mm || wheel.vertices[1].r != w.hub_bore_radius * mm)
