@@ -5,6 +5,7 @@
 #include "analysis/mode_labels.hpp"
 #include "core/errors.hpp"
 #include "core/parallel.hpp"
+#include "core/progress.hpp"
 #include "core/units.hpp"
 #include "models/axis_regularity.hpp"
 #include "response/frf_common.hpp"
@@ -130,12 +131,7 @@ Eigen::Matrix3cd direct_response(const Harmonic& s, int sigma, double w, double 
 }  // namespace
 
 FrfResult frf_axi(const models::AxiMatrices& m, const FrfSpec& spec) {
-    FrfResult r;
-    r.model = "axi";
-    r.speed_kmh = spec.speed_kmh;
-    r.Omega = spec.Omega;
-    r.quantity = spec.quantity;
-    r.damping = spec.damping.describe();
+    FrfResult r = begin_result("axi", spec);
     r.response_point = spec.point ? mesh::locate_in_section(m.mesh, (*spec.point)(0), (*spec.point)(1), (*spec.point)(2))
                                   : mesh::section_contact_point(m.mesh);
     r.force_point = spec.force_point
@@ -159,9 +155,11 @@ FrfResult frf_axi(const models::AxiMatrices& m, const FrfSpec& spec) {
     const Eigen::MatrixXd Ef = section_point_vectors(r.force_point, n), Er = section_point_vectors(r.response_point, n);
 
     std::vector<Harmonic> sys(hs.size());
+    Progress setup("frf: harmonics (modes and static responses)", static_cast<long>(hs.size()));
     parallel_for(static_cast<int>(hs.size()), spec.threads, [&](int i, int) {
         sys[static_cast<size_t>(i)] = build_harmonic(m, hs[static_cast<size_t>(i)], spec.Omega, basis_fmax, Ef, Er, same_point,
                                                      spec.damping, spec.method == FrfMethod::Direct);
+        setup.step();
     });
     // The signed harmonics: (index into sys, sigma); h = 0 once.
     std::vector<std::pair<int, int>> signed_h;

@@ -105,4 +105,22 @@ void check_finite(const FrfResult& r) {
                                      std::to_string(r.freq_hz(k)) + " Hz (an undamped resonance hit exactly? add damping)");
 }
 
+FrfResult begin_result(const char* model, const FrfSpec& spec) {
+    FrfResult r;
+    r.model = model;
+    r.speed_kmh = spec.speed_kmh;
+    r.Omega = spec.Omega;
+    r.quantity = spec.quantity;
+    r.damping = spec.damping.describe();
+    return r;
+}
+
+void locate_solid_points(FrfResult& r, const mesh::SolidMesh& m, const FrfSpec& spec) {
+    r.response_point = spec.point ? mesh::locate_in_solid(m, (*spec.point)(0), (*spec.point)(1), (*spec.point)(2))
+                                  : mesh::solid_contact_point(m);
+    r.force_point = spec.force_point
+                        ? mesh::locate_in_solid(m, (*spec.force_point)(0), (*spec.force_point)(1), (*spec.force_point)(2))
+                        : r.response_point;
+}
+
 }  // namespace ew::response

@@ -2,6 +2,8 @@
 // reduced gyroscopic system with their damping bandwidths, and output checks.
 #pragma once
 #include "io/matfile.hpp"
+#include "mesh/solid_mesh.hpp"
+#include "response/frf.hpp"
 #include "response/frequency_grid.hpp"
 #include "response/receptance.hpp"
 
@@ -37,6 +39,12 @@ std::vector<Resonance> gyroscopic_resonances(const Eigen::MatrixXd& Kt, const Ei
                                              const std::function<Eigen::VectorXd(double)>& g);
 
 void sort_resonances(std::vector<Resonance>& r);
+
+// A result carrying the spec's speed, quantity and damping, for model `model`.
+FrfResult begin_result(const char* model, const FrfSpec& spec);
+// The response and force points of `spec` on a 3-D mesh (default: the nominal contact point;
+// the force point defaults to the response point).
+void locate_solid_points(FrfResult& r, const mesh::SolidMesh& m, const FrfSpec& spec);
 
 // NumericalError naming the first frequency and term that is not finite (an undamped
 // resonance hit exactly, a singular system).

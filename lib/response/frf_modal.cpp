@@ -128,19 +128,10 @@ Eigen::Matrix3d residual_flexibility(const models::ModalMatrices& m, const model
 }  // namespace
 
 FrfResult frf_modal(const models::ModalMatrices& m, const FrfSpec& spec, const models::Fe3dMatrices* full) {
-    FrfResult r;
-    r.model = "modal";
-    r.speed_kmh = spec.speed_kmh;
-    r.Omega = spec.Omega;
-    r.quantity = spec.quantity;
-    r.damping = spec.damping.describe();
+    FrfResult r = begin_result("modal", spec);
     if (!spec.harmonics.empty()) throw UsageError("frf --harmonics is for Model 3; Model 2 sums its whole basis");
     if (spec.basis_fmax_hz > 0) throw UsageError("frf --basis-fmax is for Model 3; Model 2's basis is that of its modal matrices");
-    r.response_point = spec.point ? mesh::locate_in_solid(m.mesh, (*spec.point)(0), (*spec.point)(1), (*spec.point)(2))
-                                  : mesh::solid_contact_point(m.mesh);
-    r.force_point = spec.force_point
-                        ? mesh::locate_in_solid(m.mesh, (*spec.force_point)(0), (*spec.force_point)(1), (*spec.force_point)(2))
-                        : r.response_point;
+    locate_solid_points(r, m.mesh, spec);
     const Eigen::Index n = m.Phi.rows();
     const Eigen::MatrixXd Ef = solid_point_vectors(r.force_point, n), Er = solid_point_vectors(r.response_point, n);
     const Eigen::MatrixXd PEf = m.Phi.transpose() * Ef;

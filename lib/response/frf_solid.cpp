@@ -2,6 +2,7 @@
 #include "response/frf.hpp"
 
 #include "core/errors.hpp"
+#include "core/progress.hpp"
 #include "core/units.hpp"
 #include "response/frf_common.hpp"
 #include "response/solid_point.hpp"
@@ -22,12 +23,7 @@ constexpr Eigen::Index kMaxDirectDofs = 60000;
 }  // namespace
 
 FrfResult frf_solid(const models::Fe3dMatrices& m, const FrfSpec& spec) {
-    FrfResult r;
-    r.model = "fe3d";
-    r.speed_kmh = spec.speed_kmh;
-    r.Omega = spec.Omega;
-    r.quantity = spec.quantity;
-    r.damping = spec.damping.describe();
+    FrfResult r = begin_result("fe3d", spec);
     const Eigen::Index n = m.K.rows();
     if (n > kMaxDirectDofs)
         throw UsageError("frf on fe3d matrices solves the " + std::to_string(n) + "-DOF 3-D system at every frequency, above the " +
@@ -39,11 +35,7 @@ FrfResult frf_solid(const models::Fe3dMatrices& m, const FrfSpec& spec) {
     if (spec.Omega != 0 && spec.damping.kind != DampingKind::None)
         throw UsageError("frf on fe3d matrices at speed: material damping acts at w + h Omega harmonic by harmonic, which the "
                          "3-D matrices do not separate; use --damping none here, or Model 2 / Model 3 for damped receptances at speed");
-    r.response_point = spec.point ? mesh::locate_in_solid(m.mesh, (*spec.point)(0), (*spec.point)(1), (*spec.point)(2))
-                                  : mesh::solid_contact_point(m.mesh);
-    r.force_point = spec.force_point
-                        ? mesh::locate_in_solid(m.mesh, (*spec.force_point)(0), (*spec.force_point)(1), (*spec.force_point)(2))
-                        : r.response_point;
+    locate_solid_points(r, m.mesh, spec);
     const Eigen::MatrixXd Ef = solid_point_vectors(r.force_point, n), Er = solid_point_vectors(r.response_point, n);
     const std::vector<double> freqs = spec.frequencies_hz.empty() ? frequency_grid(spec.grid, {}) : spec.frequencies_hz;
     const auto N = static_cast<Eigen::Index>(freqs.size());
@@ -52,6 +44,7 @@ FrfResult frf_solid(const models::Fe3dMatrices& m, const FrfSpec& spec) {
     const io::SparseReal Kt = m.K + spec.Omega * spec.Omega * m.Ks;
     const Eigen::MatrixXcd EfC = Ef.cast<Cplx>();
     // UMFPACK calls the (serial, not thread-safe) BLAS: one frequency at a time.
+    Progress progress("frf: frequencies (3-D direct solves)", static_cast<long>(N));
     for (Eigen::Index k = 0; k < N; ++k) {
         const double w = units::hz_to_rad(freqs[static_cast<size_t>(k)]);
         const double g = spec.damping.factor(w);  // at rest the material frequency is w
@@ -66,6 +59,7 @@ FrfResult frf_solid(const models::Fe3dMatrices& m, const FrfSpec& spec) {
         const Eigen::Matrix3cd H = Er.transpose().cast<Cplx>() * X;
         for (int a = 0; a < 3; ++a)
             for (int b = 0; b < 3; ++b) r.H(k, 3 * a + b) = H(a, b);
+        progress.step();
     }
     check_finite(r);
     char line[200];
