@@ -36,11 +36,14 @@ struct GyroRoot {
     std::complex<double> omega;  // e^{-i omega t}: Re = frequency [rad/s], Im = growth rate [1/s]
     Eigen::VectorXd x;           // real part of the mode, M-normalised, sign-normalised
     // Estimated |omega_exact - omega| [rad/s] from the residual r = P(omega) x of the FULL
-    // model: min(e1, e1^2 / gap), e1 = ||r||_{M^-1} / |x^T P'(omega) x| (x M-normalised),
-    // gap = distance to the nearest other root: the first-order bound, and the
-    // second-order (Kato-Temple type) one that holds for Ritz values.
+    // model: min(e1, e^2 / gap), e1 = ||r||_{M^-1} / |x^T P'(omega) x| (x M-normalised):
+    // the first-order bound, and the second-order (Kato-Temple type) one that holds for
+    // Ritz values. A root not resolved from its neighbours by these bounds (a cluster: the
+    // two wheels of a wheelset give pairs degenerate to 1e-10) is bounded with its cluster:
+    // e = the root-sum-square of the members' e1, gap = the distance to the nearest root
+    // outside the cluster; an isolated root is its own cluster (e = e1, gap to the nearest).
     double error_estimate = 0;
-    double gap = 0;  // distance to the nearest other root of the reduced model [rad/s]
+    double gap = 0;  // distance from the root's cluster to the nearest other root of the reduced model [rad/s]
 };
 
 struct GyroSolution {

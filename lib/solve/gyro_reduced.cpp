@@ -4,6 +4,7 @@
 #include "solve/sym_modes.hpp"
 
 #include <Eigen/Eigenvalues>
+#include <algorithm>
 #include <cmath>
 #include <limits>
 
@@ -134,6 +135,44 @@ double GyroscopicSolver::Impl::real_root_in_full_model(const Eigen::VectorXcd& z
     return w;
 }
 
+namespace {
+
+// The second-order bounds of the real roots, by clusters. `real` lists (position in
+// `roots`, index of its reduced eigenvalue in `ev`) of the real roots, whose
+// error_estimate holds e1 on entry. Consecutive roots (in frequency) closer than the larger
+// of their first-order bounds are not resolved from each other and are bounded together
+// (see GyroRoot::error_estimate); an isolated root gets e1^2 / gap as before.
+void second_order_bounds(std::vector<GyroRoot>& roots, std::vector<std::pair<size_t, Eigen::Index>> real,
+                         const Eigen::VectorXcd& ev, double zero_band) {
+    std::sort(real.begin(), real.end(), [&](const auto& a, const auto& b) { return ev[a.second].real() < ev[b.second].real(); });
+    size_t start = 0;
+    while (start < real.size()) {
+        size_t end = start + 1;
+        while (end < real.size() && std::abs(ev[real[end].second] - ev[real[end - 1].second]) <=
+                                        std::max(roots[real[end].first].error_estimate, roots[real[end - 1].first].error_estimate))
+            ++end;
+        double e2 = 0;
+        for (size_t k = start; k < end; ++k) e2 += std::pow(roots[real[k].first].error_estimate, 2);
+        // The distance from the cluster to every other reduced root, in band or not.
+        double gap = std::numeric_limits<double>::infinity();
+        for (Eigen::Index j = 0; j < ev.size(); ++j) {
+            bool member = false;
+            for (size_t k = start; k < end && !member; ++k) member = real[k].second == j;
+            if (member) continue;
+            for (size_t k = start; k < end; ++k) gap = std::min(gap, std::abs(ev[j] - ev[real[k].second]));
+        }
+        for (size_t k = start; k < end; ++k) {
+            GyroRoot& r = roots[real[k].first];
+            const double floor = 1e-13 * std::max(std::abs(ev[real[k].second]), zero_band);
+            r.gap = gap;
+            r.error_estimate = std::max(floor, std::min(r.error_estimate, e2 / gap));
+        }
+        start = end;
+    }
+}
+
+}  // namespace
+
 std::vector<GyroRoot> GyroscopicSolver::Impl::reduced_roots(double Omega) const {
     const Eigen::Index q = V.cols();
     // No mode of this harmonic up to basis_factor x omega_max: nothing in the band (the
@@ -152,6 +191,7 @@ std::vector<GyroRoot> GyroscopicSolver::Impl::reduced_roots(double Omega) const 
     const Eigen::VectorXcd ev = es.eigenvalues() * sc;
     Eigen::MatrixXcd Z = es.eigenvectors();
     std::vector<GyroRoot> roots;
+    std::vector<std::pair<size_t, Eigen::Index>> real;  // the real roots: (position in roots, reduced eigenvalue)
     for (Eigen::Index i = 0; i < ev.size(); ++i) {
         if (std::abs(ev[i].real()) > opt.omega_max * (1 + 1e-6)) continue;
         GyroRoot r;
@@ -168,8 +208,8 @@ std::vector<GyroRoot> GyroscopicSolver::Impl::reduced_roots(double Omega) const 
         }
         bool real_root = std::abs(ev[i].imag()) <= 1e-9 * std::max(std::abs(ev[i].real()), opt.zero_band);
         if (real_root) {
-            r.omega = real_root_in_full_model(Z.col(i).head(q), Omega, ev[i].real(), r);
-            r.error_estimate = std::max(floor, std::min(r.error_estimate, r.error_estimate * r.error_estimate / gap));
+            r.omega = real_root_in_full_model(Z.col(i).head(q), Omega, ev[i].real(), r);  // r.error_estimate = e1
+            real.emplace_back(roots.size(), i);
         } else {
             Eigen::VectorXcd x = V.cast<std::complex<double>>() * Eigen::VectorXcd(Z.col(i).head(q));
             detail::normalise_mode(x, *m.M);
@@ -178,6 +218,7 @@ std::vector<GyroRoot> GyroscopicSolver::Impl::reduced_roots(double Omega) const 
         }
         roots.push_back(std::move(r));
     }
+    second_order_bounds(roots, std::move(real), ev, opt.zero_band);
     return roots;
 }
 
