@@ -7,6 +7,11 @@
 
 namespace ew::response {
 
+namespace {
+// A resonance narrower than this share of its frequency counts as undamped.
+constexpr double kUndampedEta = 1e-6;
+}  // namespace
+
 std::vector<double> frequency_grid(const GridSpec& s, const std::vector<Resonance>& resonances) {
     if (!(s.f_lo > 0) || !(s.f_hi > s.f_lo)) throw UsageError("frequency range: need 0 < A < B");
     if (s.per_decade < 1 || s.per_bandwidth < 0) throw UsageError("frequency grid: points per decade >= 1, per bandwidth >= 0");
@@ -19,7 +24,9 @@ std::vector<double> frequency_grid(const GridSpec& s, const std::vector<Resonanc
     if (s.per_bandwidth > 0) {
         const int J = static_cast<int>(std::ceil(s.span_bandwidths * s.per_bandwidth));
         for (const Resonance& r : resonances) {
-            if (!(r.bandwidth_hz > 0) || r.freq_hz < s.f_lo || r.freq_hz > s.f_hi) continue;
+            // Undamped (a free wheel's rigid whirl has no strain, so no damping): nothing to
+            // resolve, only an infinite value to hit.
+            if (!(r.bandwidth_hz > kUndampedEta * r.freq_hz) || r.freq_hz < s.f_lo || r.freq_hz > s.f_hi) continue;
             const double step = r.bandwidth_hz / s.per_bandwidth;
             for (int j = -J; j <= J; ++j) {
                 const double x = r.freq_hz + j * step;

@@ -25,8 +25,8 @@ struct GridSpec {
 
 // Sorted, distinct (relative spacing > 1e-12), f_lo and f_hi included. Around each
 // resonance with a bandwidth: points at f_k + j b / per_bandwidth, |j| <= span *
-// per_bandwidth (f_k itself included); an undamped resonance adds no point (its value is
-// infinite). Throws UsageError beyond max_points.
+// per_bandwidth (f_k itself included); an undamped resonance (bandwidth below 1e-6 of its
+// frequency) adds no point (its value there is infinite). Throws UsageError beyond max_points.
 std::vector<double> frequency_grid(const GridSpec& spec, const std::vector<Resonance>& resonances);
 
 }  // namespace ew::response

@@ -145,7 +145,7 @@ TEST(FrfAxi, ResonancesAreTheCampbellRootsAtThatSpeed) {
     for (size_t k = 0; k < roots.size(); ++k) EXPECT_NEAR(poles[k], roots[k], 1e-6 * roots[k]) << "root " << k;
     // The grid resolves every peak: points at most a quarter bandwidth apart across it.
     for (const auto& p : r.resonances) {
-        if (p.freq_hz < 25 || p.freq_hz > 2900) continue;
+        if (p.freq_hz < 25 || p.freq_hz > 2900 || p.bandwidth_hz < 1e-6 * p.freq_hz) continue;  // (undamped: rigid whirl)
         const double* lo = std::lower_bound(r.freq_hz.data(), r.freq_hz.data() + r.freq_hz.size(), p.freq_hz - p.bandwidth_hz);
         const double* hi = std::upper_bound(r.freq_hz.data(), r.freq_hz.data() + r.freq_hz.size(), p.freq_hz + p.bandwidth_hz);
         EXPECT_GE(hi - lo, 8) << "resonance at " << p.freq_hz << " Hz, bandwidth " << p.bandwidth_hz;
