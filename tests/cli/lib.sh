@@ -323,3 +323,32 @@ if [ "${BASH_SOURCE[0]}" = "$0" ]; then
     fi
     finish
 fi
+
+# same_table DESC A B: the tables A (an example's) and B (a tool's TSV) have the same shape
+# and text fields; numbers agree to 1e-9 relative, or to half a unit of B's last printed
+# digit where B prints fewer digits (frf --tsv: phases to 1e-6 deg).
+same_table() {
+    local desc=$1 a=$2 b=$3 out
+    out=$(awk -F'\t' '
+        function abs(x) { return x < 0 ? -x : x }
+        function number(x) { return x ~ /^[-+]?([0-9]+[.]?[0-9]*|[.][0-9]+)([eE][-+]?[0-9]+)?$/ }
+        function half_ulp(y,   m, e, d) {  # half a unit in the last place printed
+            e = 0; m = y
+            if (match(y, /[eE]/)) { e = substr(y, RSTART + 1) + 0; m = substr(y, 1, RSTART - 1) }
+            d = index(m, ".") ? length(m) - index(m, ".") : 0
+            return 0.5 * 10 ^ (e - d) * (1 + 1e-9)
+        }
+        NR == FNR { n[FNR] = NF; for (i = 1; i <= NF; i++) v[FNR, i] = $i; rows = FNR; next }
+        { if (n[FNR] != NF) { print "line " FNR ": " n[FNR] " fields vs " NF; next }
+          for (i = 1; i <= NF; i++) {
+              x = v[FNR, i]; y = $i
+              if (x == y) continue
+              if (number(x) && number(y)) {
+                  d = abs(x - y); t = 1e-9 * (abs(x) > abs(y) ? abs(x) : abs(y)); h = half_ulp(y)
+                  if (d <= t || d <= h) continue
+              }
+              if (++bad <= 6) print "line " FNR " field " i ": " x " vs " y
+          } }
+        END { if (FNR != rows) print rows " lines vs " FNR; if (rows < 2) print "only " rows " lines" }' "$a" "$b" 2>&1)
+    if [ -n "$out" ]; then fail "$desc:"; echo "$out" | sed 's/^/    /'; else pass; fi
+}

@@ -180,7 +180,6 @@ TEST(FrfAxi, HalfPowerBandwidthIsTheLossFactorInTheMaterialFrame) {
     EXPECT_NEAR(r.freq_hz(b) - r.freq_hz(a), eta * p.freq_hz, 0.1 * eta * p.freq_hz);
 
     // Viscous material damping at speed: the pole shift of each wave follows w + s Omega.
-    const double beta = 1e-7;
     FrfSpec v = spec(kOmega, {}, FrfMethod::Reduced, response::make_damping("viscous", "", "1e-7", ""));
     v.harmonics = {3};
     v.grid.f_lo = 100, v.grid.f_hi = 3000;
@@ -201,7 +200,6 @@ TEST(FrfAxi, HalfPowerBandwidthIsTheLossFactorInTheMaterialFrame) {
         const double expect = rest.resonances.front().bandwidth_hz * w_mat / units::hz_to_rad(fn) * fn / q.freq_hz;
         EXPECT_NEAR(q.bandwidth_hz, expect, 0.1 * expect) << "wave h " << q.h << " at " << q.freq_hz << " Hz";
     }
-    (void)beta;
 }
 
 namespace {
