@@ -40,7 +40,15 @@ long positive_int(const io::MatFile& f, const std::string& name) {
 
 }  // namespace
 
-const char* to_string(SolidType t) { return t == SolidType::H8 ? "H8" : "H20"; }
+const char* to_string(SolidType t) {
+    switch (t) {
+        case SolidType::H8: return "H8";
+        case SolidType::H20: return "H20";
+        case SolidType::W6: return "W6";
+        case SolidType::W15: return "W15";
+    }
+    return "?";
+}
 
 void put_solid_mesh(io::MatFile& file, const SolidMesh& m, const std::string& prefix) {
     file.set(prefix + "nodes", Eigen::MatrixXd(m.nodes));

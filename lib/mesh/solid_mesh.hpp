@@ -5,8 +5,18 @@
 //   nodes            N x 3 double, Cartesian x, y, z [m]; z is the axis of revolution
 //   elements         E x 8 (H8) or E x 20 (H20) int64, the usual (Abaqus/Gmsh/VTK)
 //                    corner order with positive Jacobian; H20: 8 corners, then the 12 edge
-//                    nodes in VTK_QUADRATIC_HEXAHEDRON order
-//   element_type     'H8' or 'H20'
+//                    nodes in VTK_QUADRATIC_HEXAHEDRON order. A wedge's row holds its 6
+//                    (W6) or 15 (W15) nodes first, then zeros (no node)
+//   element_type     'H8' or 'H20': the order of the mesh (its wedges are W6 or W15)
+//   element_nodes    E x 1 int64 (optional, absent = every element a hexahedron): 8|6 or
+//                    20|15 nodes of each element
+//   axis_nodes       1x1 int64 (optional, absent = 0): the last axis_nodes nodes are on the
+//                    axis r = 0, one per section node on the axis, shared by every sector
+//                    (node_theta 0); the elements that touch the axis along a section edge
+//                    are wedges. Wedge node order: W6 corners 0-1-2 of the triangle at
+//                    zeta = -1 (natural (0,0), (1,0), (0,1)), 3-4-5 above them (positive
+//                    Jacobian, as Abaqus C3D6 and Gmsh); W15 then the mid-edge nodes of
+//                    0-1, 1-2, 2-0, 3-4, 4-5, 5-3, 0-3, 1-4, 2-5 (Abaqus C3D15)
 //   sectors          1x1 int64: number of sectors N_s; sector k is sector 0 turned by
 //                    2 pi k / N_s about z, node for node (exactly cyclic)
 //   station_nodes    1x1 int64: nodes per angular station (nodes of one section ring;
@@ -33,17 +43,31 @@
 
 namespace ew::mesh {
 
-enum class SolidType { H8, H20 };
+// Hexahedra and, where a section reaches the axis, wedges of the same order.
+enum class SolidType { H8, H20, W6, W15 };
 
-inline int nodes_per_element(SolidType t) { return t == SolidType::H8 ? 8 : 20; }
+inline int nodes_per_element(SolidType t) {
+    switch (t) {
+        case SolidType::H8: return 8;
+        case SolidType::H20: return 20;
+        case SolidType::W6: return 6;
+        case SolidType::W15: return 15;
+    }
+    return 0;
+}
+inline bool is_wedge(SolidType t) { return t == SolidType::W6 || t == SolidType::W15; }
+// The wedge of a hexahedron's order (H8 -> W6, H20 -> W15).
+inline SolidType wedge_of(SolidType hex) { return hex == SolidType::H8 ? SolidType::W6 : SolidType::W15; }
 const char* to_string(SolidType t);
 
 struct SolidMesh {
-    SolidType type = SolidType::H8;
+    SolidType type = SolidType::H8;                               // H8 or H20: the mesh's order
     Eigen::MatrixX3d nodes;                                       // (x, y, z) [m]
-    Eigen::Matrix<int, Eigen::Dynamic, Eigen::Dynamic> elements;  // E x 8|20, 0-based
+    Eigen::Matrix<int, Eigen::Dynamic, Eigen::Dynamic> elements;  // E x 8|20, 0-based; wedges: -1 after their nodes
+    std::vector<SolidType> element_types;                         // E entries, or empty: every element `type`
     int sectors = 0;
-    int section_nodes = 0;
+    int section_nodes = 0;                                        // per station, the axis nodes excepted
+    int axis_nodes = 0;                                           // the last axis_nodes nodes are on the axis
     std::vector<int> node_section;
     std::vector<double> node_theta;
     std::vector<int> tread_nodes, flange_back_nodes, contact_nodes;
@@ -53,6 +77,13 @@ struct SolidMesh {
 
     int num_nodes() const { return static_cast<int>(nodes.rows()); }
     int num_elements() const { return static_cast<int>(elements.rows()); }
+    SolidType element_type(int e) const { return element_types.empty() ? type : element_types[static_cast<size_t>(e)]; }
+    int element_node_count(int e) const { return nodes_per_element(element_type(e)); }
+    bool has_wedges() const {
+        for (SolidType t : element_types)
+            if (is_wedge(t)) return true;
+        return false;
+    }
 };
 
 void put_solid_mesh(io::MatFile& file, const SolidMesh& mesh, const std::string& prefix = "");
