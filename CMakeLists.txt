@@ -8,9 +8,23 @@ if(NOT CMAKE_BUILD_TYPE)
 endif()
 set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
 
+# ---- Sanitizer and fuzz builds (scripts/test-sanitized, scripts/fuzz; tests/fuzz/README.md).
+# EW_SANITIZE: everything (library, tools, tests) with ASan + UBSan; any UB report aborts,
+# so a ctest run fails on it. -O1 keeps the suite's run time bearable; it comes after the
+# build type's -O3 on the command line, so it wins.
 option(EW_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
-if(EW_SANITIZE)
-  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+# EW_FUZZ: libFuzzer targets of the readers of outside data (clang only). The library is
+# instrumented for coverage (fuzzer-no-link) and sanitized; the targets add the fuzzer main.
+option(EW_FUZZ "Build the libFuzzer targets in tests/fuzz (clang)" OFF)
+if(EW_SANITIZE OR EW_FUZZ)
+  set(EW_SAN_FLAGS -fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer -O1 -g)
+  if(EW_FUZZ)
+    if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
+      message(FATAL_ERROR "EW_FUZZ needs clang (libFuzzer): configure with -DCMAKE_CXX_COMPILER=clang++")
+    endif()
+    list(APPEND EW_SAN_FLAGS -fsanitize=fuzzer-no-link)
+  endif()
+  add_compile_options(${EW_SAN_FLAGS})
   add_link_options(-fsanitize=address,undefined)
 endif()
 
@@ -70,3 +84,6 @@ install(DIRECTORY ${CMAKE_SOURCE_DIR}/share/eulerwheel/ DESTINATION ${EW_SHARE_S
 enable_testing()
 add_subdirectory(tests)
 add_subdirectory(bench)
+if(EW_FUZZ)
+  add_subdirectory(tests/fuzz)
+endif()

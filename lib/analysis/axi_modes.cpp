@@ -6,6 +6,7 @@
 #include "models/axis_regularity.hpp"
 #include "solve/sym_modes.hpp"
 
+#include <algorithm>
 #include <cstdio>
 #include <sstream>
 
@@ -30,12 +31,14 @@ AxiModes axi_modes(const models::AxiMatrices& m, double fmax_hz, int threads, in
             sm.X = ax.T * sm.X;
             for (Eigen::Index k = 0; k < sm.X.cols(); ++k) solve::normalise_sign(sm.X.col(k));
         }
+        // A wheelset's coincident modes (its two wheels' h >= 2 modes) as mirror-parity pairs.
+        split_mirror_clusters(m.mesh, m.M, sm.lambda, sm.X);
         for (Eigen::Index k = 0; k < sm.lambda.size(); ++k) {
             AxiMode md;
             md.h = h;
             md.freq_hz = units::rad_to_hz(std::sqrt(std::max(0.0, sm.lambda[k])));
             md.x = sm.X.col(k);
-            md.label = label_axi_mode(m.mesh, m.M, md.x, md.freq_hz, kRigidHz);
+            md.label = label_axi_mode(m.mesh, m.M, md.x, md.freq_hz, kRigidHz, h);
             per[i].push_back(std::move(md));
         }
         progress.step();
@@ -70,13 +73,18 @@ void put_axi_modes(io::MatFile& f, const AxiModes& modes, const models::AxiMatri
 
 std::string axi_modes_tsv(const AxiModes& modes) {
     std::ostringstream s;
-    s << "mode\tfreq_hz\th\tnc\tfamily\tmultiplicity\n";
+    // A wheelset's table adds the wheels' parity (a single wheel's stays as it was).
+    const bool wheelset =
+        std::any_of(modes.modes.begin(), modes.modes.end(), [](const AxiMode& md) { return md.label.wheels != Wheels::None; });
+    s << "mode\tfreq_hz\th\tnc\tfamily\tmultiplicity" << (wheelset ? "\twheels\n" : "\n");
     char buf[64];
     int i = 1;
     for (const auto& md : modes.modes) {
         std::snprintf(buf, sizeof buf, "%.6f", md.freq_hz);
         s << i++ << '\t' << buf << '\t' << md.h << '\t' << md.label.nc << '\t' << to_string(md.label.family) << '\t'
-          << (md.h == 0 ? 1 : 2) << '\n';
+          << (md.h == 0 ? 1 : 2);
+        if (wheelset) s << '\t' << to_string(md.label.wheels);
+        s << '\n';
     }
     return s.str();
 }

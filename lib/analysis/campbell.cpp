@@ -125,7 +125,7 @@ CampbellResult campbell_axi(const models::AxiMatrices& m, const CampbellSpec& sp
                     solve::normalise_sign(roots[k].x);
                 }
                 r.direction = (h == 0 || f < kRigidHz) ? kStanding : (r.omega.real() > 0 ? kForward : kBackward);
-                r.label = label_axi_mode(m.mesh, m.M, roots[k].x, f, kRigidHz);
+                r.label = label_axi_mode(m.mesh, m.M, roots[k].x, f, kRigidHz, h);
                 if (spec.keep_vectors) r.x = std::move(roots[k].x);
                 out.roots.push_back(std::move(r));
             }

@@ -27,7 +27,8 @@ using io::text::fmt;
 
 void put_campbell_roots(io::MatFile& f, const CampbellResult& r) {
     const Eigen::Index R = static_cast<Eigen::Index>(r.roots.size());
-    std::vector<std::int64_t> sp, h, dir, nc, fam;
+    std::vector<std::int64_t> sp, h, dir, nc, fam, wh;
+    bool wheelset = false;
     std::vector<double> om, gr, err;
     for (Eigen::Index k = 0; k < R; ++k) {
         const CampbellRoot& c = r.roots[k];
@@ -36,6 +37,8 @@ void put_campbell_roots(io::MatFile& f, const CampbellResult& r) {
         dir.push_back(c.direction);
         nc.push_back(c.label.nc);
         fam.push_back(static_cast<int>(c.label.family));
+        wh.push_back(static_cast<int>(c.label.wheels));
+        wheelset = wheelset || c.label.wheels != Wheels::None || static_cast<int>(c.label.family) > static_cast<int>(Family::Circumferential);
         om.push_back(c.omega.real());
         gr.push_back(c.omega.imag());
         err.push_back(c.error_hz);
@@ -51,7 +54,12 @@ void put_campbell_roots(io::MatFile& f, const CampbellResult& r) {
     f.set("root_direction", io::IntArray::column(dir));
     f.set("root_nc", io::IntArray::column(nc));
     f.set("root_family", io::IntArray::column(fam));
-    f.set("family_names", std::string("rigid,axial,radial,circumferential"));
+    f.set("family_names", std::string(family_names(wheelset)));
+    // A wheelset's roots also carry the wheels' parity (a single wheel's file is unchanged).
+    if (wheelset) {
+        f.set("root_wheels", io::IntArray::column(wh));
+        f.set("wheels_names", std::string(kWheelsNames));
+    }
     f.set("root_error_hz", column(err));
     f.set("certified_points", io::scalar_value(r.certified_points));
     f.set("points", io::scalar_value(r.points));
@@ -102,6 +110,11 @@ CampbellResult get_campbell(const io::MatFile& f) {
         if (a->size() != R) throw DataError("campbell: root arrays differ in length");
     if (static_cast<size_t>(om.size()) != R || static_cast<size_t>(gr.size()) != R || static_cast<size_t>(err.size()) != R)
         throw DataError("campbell: root arrays differ in length");
+    io::IntArray wh;
+    if (f.has("root_wheels")) {
+        wh = f.ints("root_wheels");
+        if (wh.data.size() != R) throw DataError("campbell: root arrays differ in length");
+    }
     const Eigen::MatrixXd* X = f.has("X") ? &f.dense("X") : nullptr;
     if (X && static_cast<size_t>(X->cols()) != R) throw DataError("campbell: X has a column count different from the roots");
     const Eigen::MatrixXd* Xi = f.has("Xi") ? &f.dense("Xi") : nullptr;
@@ -111,13 +124,15 @@ CampbellResult get_campbell(const io::MatFile& f) {
         CampbellRoot c;
         if (sp.data[k] < 1 || sp.data[k] > static_cast<std::int64_t>(r.Omega.size()))
             throw DataError("campbell: root " + std::to_string(k + 1) + " has speed index out of range");
-        if (fam.data[k] < 0 || fam.data[k] > 3 || dir.data[k] < -1 || dir.data[k] > 1)
+        if (!is_family_code(fam.data[k]) || dir.data[k] < -1 || dir.data[k] > 1 ||
+            (!wh.data.empty() && (wh.data[k] < 0 || wh.data[k] > static_cast<int>(Wheels::Mixed))))
             throw DataError("campbell: root " + std::to_string(k + 1) + " has an invalid label");
         c.speed = static_cast<int>(sp.data[k] - 1);
         c.h = static_cast<int>(h.data[k]);
         c.direction = static_cast<int>(dir.data[k]);
         c.label.nc = static_cast<int>(nc.data[k]);
         c.label.family = static_cast<Family>(fam.data[k]);
+        if (!wh.data.empty()) c.label.wheels = static_cast<Wheels>(wh.data[k]);
         c.omega = {om(static_cast<Eigen::Index>(k)), gr(static_cast<Eigen::Index>(k))};
         c.error_hz = err(static_cast<Eigen::Index>(k));
         if (X) c.x = X->col(static_cast<Eigen::Index>(k));
@@ -129,11 +144,16 @@ CampbellResult get_campbell(const io::MatFile& f) {
 
 std::string campbell_tsv(const CampbellResult& r) {
     std::ostringstream s;
-    s << "speed_kmh\tomega_rad_s\th\tdirection\tfreq_hz\tgrowth_1_s\tnc\tfamily\terror_hz\n";
+    // A wheelset's table adds the wheels' parity as a last column.
+    bool wheelset = false;
+    for (const auto& c : r.roots) wheelset = wheelset || c.label.wheels != Wheels::None;
+    s << "speed_kmh\tomega_rad_s\th\tdirection\tfreq_hz\tgrowth_1_s\tnc\tfamily\terror_hz" << (wheelset ? "\twheels\n" : "\n");
     for (const auto& c : r.roots) {
         s << fmt("%.9g", r.speed_kmh[c.speed]) << '\t' << fmt("%.6f", r.Omega[c.speed]) << '\t' << c.h << '\t'
           << direction_name(c.direction) << '\t' << fmt("%.6f", c.freq_hz()) << '\t' << fmt("%.6g", c.omega.imag())
-          << '\t' << c.label.nc << '\t' << to_string(c.label.family) << '\t' << fmt("%.2e", c.error_hz) << '\n';
+          << '\t' << c.label.nc << '\t' << to_string(c.label.family) << '\t' << fmt("%.2e", c.error_hz);
+        if (wheelset) s << '\t' << to_string(c.label.wheels);
+        s << '\n';
     }
     return s.str();
 }

@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <cmath>
 #include <map>
+#include <tuple>
 
 namespace ew::analysis {
 
@@ -62,13 +63,15 @@ CampbellRoot ModalRootLabeller::label(int speed, std::complex<double> omega, con
     // A root with a frequency is named by its basis modes' shapes (a rigid tilt's whirl is
     // an axial h = 1 motion, as in Models 1 and 3).
     const bool moving = f >= kRigidHz;
-    std::map<std::pair<int, int>, double> per_shape;
+    // (family, nc, wheels' parity): a wheelset's symmetric and antisymmetric modes are
+    // distinct shapes.
+    std::map<std::tuple<int, int, int>, double> per_shape;
     for (size_t j = 0; j < basis_.size(); ++j)
         if (basis_[j].h == h) {
             const Family fam = moving ? basis_[j].shape_family : basis_[j].family;
-            per_shape[{static_cast<int>(fam), basis_[j].nc}] += std::norm(z[j]);
+            per_shape[{static_cast<int>(fam), basis_[j].nc, static_cast<int>(basis_[j].wheels)}] += std::norm(z[j]);
         }
-    std::pair<int, int> shape{static_cast<int>(Family::Axial), 0};
+    std::tuple<int, int, int> shape{static_cast<int>(Family::Axial), 0, static_cast<int>(Wheels::None)};
     best = -1;
     for (const auto& [key, e] : per_shape)
         if (e > best * (1 + 1e-12)) {
@@ -76,8 +79,9 @@ CampbellRoot ModalRootLabeller::label(int speed, std::complex<double> omega, con
             shape = key;
         }
     r.h = h;
-    r.label.family = f < kRigidHz ? Family::Rigid : static_cast<Family>(shape.first);
-    r.label.nc = shape.second;
+    r.label.family = f < kRigidHz ? Family::Rigid : static_cast<Family>(std::get<0>(shape));
+    r.label.nc = std::get<1>(shape);
+    r.label.wheels = static_cast<Wheels>(std::get<2>(shape));
     const double sc = signed_content(z);
     r.direction = (h == 0 || f < kRigidHz || std::abs(sc) < 0.5) ? kStanding : (sc > 0 ? kForward : kBackward);
     r.omega = r.direction == kBackward ? -std::conj(omega) : omega;

@@ -14,18 +14,24 @@ const char* to_string(Family f) {
         case Family::Axial: return "axial";
         case Family::Radial: return "radial";
         case Family::Circumferential: return "circumferential";
+        case Family::AxleBending: return "axle-bending";
+        case Family::AxleTorsion: return "axle-torsion";
     }
     return "?";
 }
 
 Family parse_family(const std::string& s) {
-    for (Family f : {Family::Rigid, Family::Axial, Family::Radial, Family::Circumferential})
-        if (s == to_string(f)) return f;
+    for (int c = 0; c <= kFamilyCodeMax; ++c)
+        if (s == to_string(static_cast<Family>(c))) return static_cast<Family>(c);
     throw DataError("unknown mode family '" + s + "'");
 }
 
+const char* family_names(bool wheelset) {
+    return wheelset ? "rigid,axial,radial,circumferential,axle-bending,axle-torsion" : "rigid,axial,radial,circumferential";
+}
+
 ModeLabel label_axi_mode(const mesh::SectionMesh& mesh, const io::SparseReal& M, const Eigen::VectorXd& x,
-                         double freq_hz, double rigid_hz) {
+                         double freq_hz, double rigid_hz, int h) {
     const int n = mesh.num_nodes();
     ModeLabel lab;
     // M = m_ab (x) I3, so the kinetic energy splits exactly by component.
@@ -51,10 +57,31 @@ ModeLabel label_axi_mode(const mesh::SectionMesh& mesh, const io::SparseReal& M,
     Eigen::VectorXd ones = Eigen::VectorXd::Zero(3 * n);
     for (int a = 0; a < n; ++a) ones[3 * a] = 1.0;
     Eigen::VectorXd lumped = M * ones;
-    double rmin = mesh.nodes.col(1).minCoeff(), rmax = mesh.nodes.col(1).maxCoeff();
+    // A wheelset's nodal circles are wheel 1's (counted over its nodes only).
+    std::vector<char> counted(static_cast<size_t>(n), 1);
+    if (mesh.is_wheelset()) {
+        const WheelsetParts parts = wheelset_parts(mesh);
+        Eigen::VectorXd lumped_nodes(n);
+        for (int a = 0; a < n; ++a) lumped_nodes[a] = lumped[3 * a];
+        const WheelsetShares ws = wheelset_shares(parts, mesh, lumped_nodes, x, h);
+        lab.wheels = ws.wheels;
+        lab.axle_share = ws.axle;
+        lab.rigid_wheels = ws.rigid_wheels;
+        lab.wheel_correlation = ws.correlation;
+        const bool axle_driven = ws.axle >= kAxleShare || ws.rigid_wheels >= kRigidWheelShare;
+        if (lab.family != Family::Rigid && axle_driven) {
+            if (h == 1) lab.family = Family::AxleBending;
+            if (h == 0 && lab.family == Family::Circumferential) lab.family = Family::AxleTorsion;
+        }
+        for (int a = 0; a < n; ++a) counted[a] = parts.part[a] == 1;
+    }
+    double rmin = 1e300, rmax = -1e300;
+    for (int a = 0; a < n; ++a)
+        if (counted[a]) rmin = std::min(rmin, mesh.nodes(a, 1)), rmax = std::max(rmax, mesh.nodes(a, 1));
     const int bands = 24;
     std::vector<double> num(bands, 0.0), den(bands, 0.0);
     for (int a = 0; a < n; ++a) {
+        if (!counted[a]) continue;
         double t = (rmax > rmin) ? (mesh.nodes(a, 1) - rmin) / (rmax - rmin) : 0.0;
         int b = std::min(bands - 1, static_cast<int>(t * bands));
         double w = lumped[3 * a];
@@ -92,8 +119,17 @@ void put_mode_table(io::MatFile& f, const std::vector<ModeTableRow>& rows) {
     f.set("freq_hz", freq);
     f.set("nc", io::IntArray::column(nc));
     f.set("family", io::IntArray::column(fam));
-    f.set("family_names", std::string("rigid,axial,radial,circumferential"));
+    const bool wheelset = std::any_of(rows.begin(), rows.end(), [](const ModeTableRow& r) {
+        return r.label.wheels != Wheels::None || static_cast<int>(r.label.family) > static_cast<int>(Family::Circumferential);
+    });
+    f.set("family_names", std::string(family_names(wheelset)));
     f.set("multiplicity", io::IntArray::column(mult));
+    if (wheelset) {
+        std::vector<std::int64_t> wh;
+        for (const auto& r : rows) wh.push_back(static_cast<int>(r.label.wheels));
+        f.set("wheels", io::IntArray::column(wh));
+        f.set("wheels_names", std::string(kWheelsNames));
+    }
 }
 
 }  // namespace ew::analysis

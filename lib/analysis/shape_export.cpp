@@ -92,10 +92,17 @@ std::string surface_tsv(const mesh::SolidMesh& m, const ShapeField& f, double ph
         append_row(o, x0, u, c);
         o += "\n\n";
     };
-    const bool quads = m.type == mesh::SolidType::H8;
-    for (Eigen::Index t = 0; t < s.triangles.rows(); t += quads ? 2 : 1) {
-        if (quads) face(node(t, 0), node(t, 1), node(t, 2), node(t + 1, 2));
-        else face(node(t, 0), node(t, 1), node(t, 2), node(t, 2));
+    // A linear quadrilateral (two triangles) is one grid; any other triangle a grid of its
+    // own with its last corner repeated.
+    const bool linear = m.type == mesh::SolidType::H8;
+    Eigen::Index t = 0;
+    for (int count : s.face_triangles) {
+        if (linear && count == 2) {
+            face(node(t, 0), node(t, 1), node(t, 2), node(t + 1, 2));
+        } else {
+            for (int k = 0; k < count; ++k) face(node(t + k, 0), node(t + k, 1), node(t + k, 2), node(t + k, 2));
+        }
+        t += count;
     }
     return o;
 }

@@ -25,8 +25,9 @@ std::string shape_title(const ShapeField& f);
 
 // The boundary surface deformed by shape `f` at `phase`, for gnuplot's pm3d: one block per
 // face (blocks separated by two blank lines), each a 2 x 2 grid (scans separated by one
-// blank line); an H8 face is its quadrilateral, an H20 face six triangles, each a grid
-// with its last corner repeated. Columns: x y z (deformed) u_mag x0 y0 z0 (undeformed)
+// blank line); a linear quadrilateral face is its quadrilateral, any other face its
+// triangles (export_surface.hpp: a W6 triangle itself, 6-node faces 4, 8-node faces 6),
+// each a grid with its last corner repeated. Columns: x y z (deformed) u_mag x0 y0 z0 (undeformed)
 // [m]; '#' header lines give the name, title, scale and columns.
 std::string surface_tsv(const mesh::SolidMesh& m, const ShapeField& f, double phase);
 

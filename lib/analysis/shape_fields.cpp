@@ -153,7 +153,7 @@ Meta read_meta(const io::MatFile& f, Eigen::Index n) {
         m.family = int_column(f, "family", n);
     }
     for (int c : m.family)
-        if (c < 0 || c > 3) throw DataError("family code " + std::to_string(c) + " is not one of 0..3 (rigid, axial, radial, circumferential)");
+        if (!is_family_code(c)) throw DataError("family code " + std::to_string(c) + " is not one of 0.." + std::to_string(kFamilyCodeMax) + " (" + family_names(true) + ")");
     return m;
 }
 

@@ -82,8 +82,14 @@ SolidModeLabeller::SolidModeLabeller(const mesh::SolidMesh& mesh) : impl_(std::m
         throw DataError("solid mesh: node_section/node_theta do not have one entry per node");
 
     // Every node is either at a station theta_k = 2 pi k / N or (H20) at a mid-angle
-    // theta_k + pi / N; only the stations are used (they carry every section node).
+    // theta_k + pi / N; only the stations are used (they carry every section node). A node
+    // on the axis (the last axis_nodes) stands at every station at once: its Cartesian
+    // displacement, seen in each station's (r, theta, z) directions, is a constant u_z
+    // (h = 0) and a lateral vector turning once around the ring (h = +-1), exactly the
+    // content the axis can carry, and the DFT below finds it there.
     const double two_pi = 2 * std::numbers::pi;
+    const int first_axis = mesh.num_nodes() - mesh.axis_nodes;
+    if (mesh.axis_nodes < 0 || first_axis < 0) throw DataError("solid mesh: axis_nodes out of range");
     I.node.assign(static_cast<size_t>(I.N) * I.S, -1);
     for (int a = 0; a < mesh.num_nodes(); ++a) {
         const int s = mesh.node_section[a];
@@ -91,6 +97,17 @@ SolidModeLabeller::SolidModeLabeller(const mesh::SolidMesh& mesh) : impl_(std::m
         if (s < 0 || s >= I.S)
             throw DataError("solid mesh: node " + std::to_string(a + 1) + " comes from section node " +
                             std::to_string(s + 1) + " of " + std::to_string(I.S));
+        if (a >= first_axis) {
+            for (int k = 0; k < I.N; ++k) {
+                int& slot = I.node[static_cast<size_t>(k) * I.S + s];
+                if (slot >= 0)
+                    throw DataError("solid mesh not exactly cyclic: nodes " + std::to_string(slot + 1) + " and " +
+                                    std::to_string(a + 1) + " (on the axis) are both section node " +
+                                    std::to_string(s + 1));
+                slot = a;
+            }
+            continue;
+        }
         const double x = t * I.N / two_pi;
         const double k = std::round(x);
         const bool station = std::abs(t - two_pi * k / I.N) <= kCyclicTol * two_pi;

@@ -10,7 +10,9 @@
 // labelled by analysis::label_axi_mode, exactly as a Model 3 mode.
 // The rings come from node_section/node_theta (the mesh's structure, not its coordinates)
 // and use the stations only: the H20 mid-angle nodes carry no section node the stations
-// lack. Lumped masses are HRZ (scaled diagonal), positive also for Q8 sections.
+// lack. A node on the axis, shared by all sectors, counts at every station (its u_z is
+// pure h = 0, its lateral motion pure h = +-1). Lumped masses are HRZ (scaled diagonal),
+// positive also for Q8 sections.
 #pragma once
 #include "analysis/mode_labels.hpp"
 #include "io/matfile.hpp"

@@ -27,9 +27,15 @@ void install_handlers_once() {
     static bool done = false;
     if (done) return;
     done = true;
-    std::signal(SIGINT, remove_temp_and_die);
-    std::signal(SIGTERM, remove_temp_and_die);
-    std::signal(SIGHUP, remove_temp_and_die);
+    // A signal the parent set to be ignored (nohup: SIGHUP) stays ignored.
+    for (int sig : {SIGINT, SIGTERM, SIGHUP}) {
+        struct sigaction old {};
+        if (sigaction(sig, nullptr, &old) == 0 && old.sa_handler == SIG_IGN) continue;
+        std::signal(sig, remove_temp_and_die);
+    }
+    // A file-size limit (ulimit -f) would kill us mid-write with SIGXFSZ and leave the
+    // temporary; ignored, the write fails with EFBIG and is cleaned up like any failure.
+    std::signal(SIGXFSZ, SIG_IGN);
 }
 
 std::string reason() { return std::strerror(errno); }
@@ -68,7 +74,15 @@ void write_file_atomically(const std::string& path, const std::function<void(std
         // Streamed: a large container is never held in memory twice.
         std::ofstream out(g_temp_path, std::ios::binary | std::ios::trunc);
         if (!out) throw std::runtime_error("cannot write " + path + ": " + reason());
-        writer(out);
+        errno = 0;
+        try {
+            writer(out);
+        } catch (const std::exception&) {
+            // A stream that failed for a system reason (a full disk, a file-size limit) is
+            // reported as that reason on the user's file, not as the writer's own words.
+            if (errno != 0 && out.fail()) throw std::runtime_error("cannot write " + path + ": " + reason());
+            throw;
+        }
         out.close();
         if (out.fail()) throw std::runtime_error("cannot write " + path + ": " + reason());
     } catch (...) {

@@ -1,8 +1,12 @@
 #include "cli/tool.hpp"
 
+#include <csignal>
+
 #include "cli/atomic_file.hpp"
 #include "cli/huge_pages.hpp"
 #include "core/errors.hpp"
+#include "core/memory.hpp"
+#include "core/memory_budget.hpp"
 #include "core/progress.hpp"
 #include "core/version.hpp"
 
@@ -16,6 +20,7 @@
 #include <set>
 #include <sstream>
 #include <thread>
+#include <sys/stat.h>
 #include <unistd.h>
 
 namespace ew::cli {
@@ -27,6 +32,8 @@ std::vector<Option> common_options(const Spec& spec) {
     if (spec.reads_input) o.push_back({"input", 'i', "FILE", "read from FILE instead of stdin", ""});
     o.push_back({"output", 'o', "FILE", "write to FILE (atomically) instead of stdout", ""});
     o.push_back({"threads", 0, "N", "worker threads (results do not depend on it)", "all cores"});
+    o.push_back({"max-memory", 0, "SIZE", "refuse, before starting, a run estimated to need more memory (500M, 8G, 1.5GB)",
+                 "the memory available"});
     o.push_back({"verbose", 'v', "", "more diagnostics on stderr", ""});
     o.push_back({"quiet", 'q', "", "no diagnostics except errors", ""});
     o.push_back({"version", 0, "", "print the version and exit", ""});
@@ -37,7 +44,7 @@ std::vector<Option> common_options(const Spec& spec) {
 // Options that say where data goes or how chatty the tool is: they do not change the
 // result, so they are left out of the recorded command (pipes and files give equal bytes).
 bool affects_result(const std::string& name) {
-    static const std::set<std::string> neutral{"input", "output", "threads", "verbose", "quiet"};
+    static const std::set<std::string> neutral{"input", "output", "threads", "verbose", "quiet", "max-memory"};
     return neutral.count(name) == 0;
 }
 
@@ -210,6 +217,16 @@ std::string Args::choice(const std::string& name, const std::vector<std::string>
     throw UsageError("--" + name + ": expected one of " + list + ", got '" + s + "'");
 }
 
+std::unique_ptr<std::istream> open_input_file(const std::string& path, const std::string& what) {
+    // A directory opens as a stream that reads nothing: it would pass for an empty input.
+    struct stat st;
+    if (stat(path.c_str(), &st) == 0 && S_ISDIR(st.st_mode))
+        throw DataError("cannot open " + what + path + ": " + std::strerror(EISDIR));
+    auto in = std::make_unique<std::ifstream>(path, std::ios::binary);
+    if (!*in) throw DataError("cannot open " + what + path + ": " + std::strerror(errno));
+    return in;
+}
+
 Context::Context(const Spec& spec, Args args, std::string command)
     : spec_(spec), args_(std::move(args)), command_(std::move(command)) {
     if (args_.given("quiet")) verbosity_ = 0;
@@ -217,7 +234,25 @@ Context::Context(const Spec& spec, Args args, std::string command)
     unsigned hw = std::thread::hardware_concurrency();
     threads_ = args_.given("threads") ? static_cast<int>(args_.integer("threads", 1, 1024))
                                       : static_cast<int>(hw ? hw : 1);
+    set_memory_limit();
 }
+
+// --max-memory, else what the machine has available now; the process's budget, so that
+// the solvers inside lib/solve check against the same limit (core/memory_budget.hpp).
+void Context::set_memory_limit() {
+    MemoryBudget& b = process_memory_budget();
+    if (args_.given("max-memory")) {
+        const std::string t = args_.str("max-memory");
+        const auto v = parse_byte_size(t);
+        if (!v) throw UsageError("--max-memory: expected a size such as 500M, 8G or 1.5GB, got '" + t + "'");
+        b.set_limit(*v, "--max-memory " + format_bytes(*v));
+        return;
+    }
+    const double have = static_cast<double>(available_memory_bytes());
+    b.set_limit(have, "the " + format_bytes(have) + " available (--max-memory)");
+}
+
+MemoryBudget& Context::memory_budget() const { return process_memory_budget(); }
 
 std::string Context::input_name() const {
     std::string f = args_.str("input");
@@ -231,11 +266,7 @@ std::istream& Context::input() {
             throw UsageError("no input: stdin is a terminal; pipe a file in or give -i FILE");
         return std::cin;
     }
-    if (!file_in_) {
-        auto in = std::make_unique<std::ifstream>(f, std::ios::binary);
-        if (!*in) throw DataError("cannot open input " + f + ": " + std::strerror(errno));
-        file_in_ = std::move(in);
-    }
+    if (!file_in_) file_in_ = open_input_file(f, "input ");
     return *file_in_;
 }
 
@@ -249,9 +280,7 @@ io::MatFile Context::read_container_file(const std::string& path) const {
         if (isatty(STDIN_FILENO)) throw UsageError("stdin is a terminal; pipe a file in");
         return io::read_mat(std::cin, "stdin");
     }
-    std::ifstream in(path, std::ios::binary);
-    if (!in) throw DataError("cannot open " + path + ": " + std::strerror(errno));
-    return io::read_mat(in, path);
+    return io::read_mat(*open_input_file(path, ""), path);
 }
 
 bool Context::output_is_terminal() const {
@@ -274,6 +303,11 @@ void Context::write_bytes(const std::string& bytes, bool binary) {
         return;
     }
     write_file_atomically(f, bytes);
+}
+
+void Context::check_container_output() const {
+    if (output_is_terminal())
+        throw UsageError("refusing to write a binary container to a terminal; redirect stdout or give -o FILE");
 }
 
 void Context::write_container(const io::MatFile& file) {
@@ -345,6 +379,9 @@ int run(int argc, char** argv, const Spec& spec, const std::function<void(Contex
 
 int run(int argc, char** argv, const Spec& spec, const std::function<int(Context&)>& body) {
     restart_with_huge_pages(argv);
+    // A reader that stops early (`| head`) ends the tool quietly, as any Unix filter, also
+    // when the parent ignores SIGPIPE (then a failed write would otherwise read as an error).
+    std::signal(SIGPIPE, SIG_DFL);
     std::ios::sync_with_stdio(false);
     const std::string& tool = spec.name;
     try {

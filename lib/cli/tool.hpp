@@ -7,6 +7,7 @@
 #pragma once
 #include "io/matfile.hpp"
 #include "io/container.hpp"
+#include "core/memory_budget.hpp"
 
 #include <functional>
 #include <map>
@@ -57,6 +58,10 @@ private:
     const Option& option(const std::string& name) const;
 };
 
+// Opens `path` for reading; DataError "cannot open <what><path>: <reason>", also for a
+// directory (which would otherwise read as an empty input).
+std::unique_ptr<std::istream> open_input_file(const std::string& path, const std::string& what);
+
 // Parses a number strictly (whole string, finite); nullopt otherwise.
 std::optional<double> parse_real(const std::string& s);
 
@@ -78,6 +83,9 @@ public:
     io::MatFile read_container_file(const std::string& path) const;
 
     void write_container(const io::MatFile& file);
+    // UsageError now if a container would go to a terminal: tools call it before the work,
+    // so that the refusal does not come after minutes of computing.
+    void check_container_output() const;
     void write_text(const std::string& text);
     bool output_is_terminal() const;
 
@@ -88,6 +96,9 @@ public:
 
     io::Provenance provenance() const { return {spec_.name, command_}; }
 
+    // The run's memory limit (--max-memory): check an estimate before a large allocation.
+    MemoryBudget& memory_budget() const;
+
 private:
     const Spec& spec_;
     Args args_;
@@ -96,6 +107,7 @@ private:
     int verbosity_ = 1;
     std::unique_ptr<std::istream> file_in_;
     void write_bytes(const std::string& bytes, bool binary);
+    void set_memory_limit();
 };
 
 // Parses argv against `spec` (plus the common options), handles --help/--version,

@@ -9,7 +9,7 @@ namespace ew {
 // MemAvailable of /proc/meminfo [bytes]; 0 if it cannot be read (the check is then skipped).
 std::uint64_t available_memory_bytes();
 
-// "3.2 GB"
+// "3.2 GB", "350 MB", "12 kB" (decimal units)
 std::string format_bytes(double bytes);
 
 }  // namespace ew

@@ -50,7 +50,36 @@ Rule1D compute_rule(int n) {
     return r;
 }
 
+// Degree 2: the three points (1/6, 1/6), (2/3, 1/6), (1/6, 2/3), weight 1/6 each
+// (Strang & Fix, An Analysis of the Finite Element Method, 1973, table 4.1).
+std::vector<Point2D> triangle_degree2() {
+    const double a = 1.0 / 6, b = 2.0 / 3, w = 1.0 / 6;
+    return {{a, a, w}, {b, a, w}, {a, b, w}};
+}
+
+// Degree 5: J. Radon, "Zur mechanischen Kubatur", Monatsh. Math. 52 (1948) 286-300; as
+// tabulated by A. H. Stroud, Approximate Calculation of Multiple Integrals (1971),
+// formula T2:5-1. Centroid with weight 9/40 of the area; two orbits of three points
+// (a, a), (1 - 2a, a), (a, 1 - 2a) with a = (6 -+ sqrt 15) / 21 and weights
+// (155 -+ sqrt 15) / 1200 of the area. Exact for the mass of a straight-sided W15
+// (N_a N_b: degree 4).
+std::vector<Point2D> triangle_degree5() {
+    const double s = std::sqrt(15.0), area = 0.5;
+    const double a1 = (6 - s) / 21, w1 = area * (155 - s) / 1200;
+    const double a2 = (6 + s) / 21, w2 = area * (155 + s) / 1200;
+    return {{1.0 / 3, 1.0 / 3, area * 9.0 / 40},
+            {a1, a1, w1}, {1 - 2 * a1, a1, w1}, {a1, 1 - 2 * a1, w1},
+            {a2, a2, w2}, {1 - 2 * a2, a2, w2}, {a2, 1 - 2 * a2, w2}};
+}
+
 }  // namespace
+
+const std::vector<Point2D>& triangle_rule(int degree) {
+    static const std::vector<Point2D> d2 = triangle_degree2(), d5 = triangle_degree5();
+    if (degree == 2) return d2;
+    if (degree == 5) return d5;
+    throw UsageError("triangle rule of degree " + std::to_string(degree) + ": available 2 and 5");
+}
 
 const Rule1D& gauss_legendre(int n) {
     constexpr int kMax = 64;

@@ -14,6 +14,13 @@ constexpr double kCorner[8][3] = {{-1, -1, -1}, {1, -1, -1}, {1, 1, -1}, {-1, 1,
 constexpr double kEdge[12][3] = {{0, -1, -1}, {1, 0, -1}, {0, 1, -1}, {-1, 0, -1}, {0, -1, 1}, {1, 0, 1},
                                  {0, 1, 1},   {-1, 0, 1}, {-1, -1, 0}, {1, -1, 0}, {1, 1, 0},  {-1, 1, 0}};
 
+// Natural coordinates of the wedge nodes: corners, then the W15 mid-edges.
+constexpr double kWedge[15][3] = {{0, 0, -1},    {1, 0, -1},     {0, 1, -1},  {0, 0, 1},     {1, 0, 1},
+                                  {0, 1, 1},     {0.5, 0, -1},   {0.5, 0.5, -1}, {0, 0.5, -1}, {0.5, 0, 1},
+                                  {0.5, 0.5, 1}, {0, 0.5, 1},    {0, 0, 0},   {1, 0, 0},     {0, 1, 0}};
+// The triangle corners joined by the W15 mid-edge nodes 6-8 (and 9-11 above them).
+constexpr int kWedgeEdge[3][2] = {{0, 1}, {1, 2}, {2, 0}};
+
 std::vector<Point3D> make_rule(int n) {
     const Rule1D& r = gauss_legendre(n);
     std::vector<Point3D> p;
@@ -21,6 +28,69 @@ std::vector<Point3D> make_rule(int n) {
         for (int j = 0; j < n; ++j)
             for (int i = 0; i < n; ++i) p.push_back({r.x[i], r.x[j], r.x[k], r.w[i] * r.w[j] * r.w[k]});
     return p;
+}
+
+std::vector<Point3D> make_wedge_rule(int triangle_degree, int n) {
+    const Rule1D& r = gauss_legendre(n);
+    const std::vector<Point2D>& t = triangle_rule(triangle_degree);
+    std::vector<Point3D> p;
+    for (int k = 0; k < n; ++k)
+        for (const Point2D& q : t) p.push_back({q.xi, q.eta, r.x[k], q.w * r.w[k]});
+    return p;
+}
+
+// Wedge shape functions from the area coordinates L = (1 - xi - eta, xi, eta), whose
+// natural derivatives are dL/dxi = (-1, 1, 0), dL/deta = (-1, 0, 1).
+constexpr double kDLdxi[3] = {-1, 1, 0}, kDLdeta[3] = {-1, 0, 1};
+
+void wedge6(double xi, double eta, double zeta, Shape3D& s) {
+    const double L[3] = {1 - xi - eta, xi, eta};
+    s.n = 6;
+    for (int h = 0; h < 2; ++h) {
+        const double sz = h == 0 ? -1.0 : 1.0, f = 0.5 * (1 + sz * zeta);
+        for (int i = 0; i < 3; ++i) {
+            const int a = 3 * h + i;
+            s.N[a] = L[i] * f;
+            s.dxi[a] = kDLdxi[i] * f;
+            s.deta[a] = kDLdeta[i] * f;
+            s.dzeta[a] = 0.5 * sz * L[i];
+        }
+    }
+}
+
+void wedge15(double xi, double eta, double zeta, Shape3D& s) {
+    const double L[3] = {1 - xi - eta, xi, eta};
+    const double b = 1 - zeta * zeta;  // the vertical bubble
+    s.n = 15;
+    for (int h = 0; h < 2; ++h) {
+        const double sz = h == 0 ? -1.0 : 1.0, f = 1 + sz * zeta;  // 2x the linear factor
+        for (int i = 0; i < 3; ++i) {
+            // Corner: L/2 ((2L - 1)(1 + sz zeta) - (1 - zeta^2)).
+            const int a = 3 * h + i;
+            const double q = (2 * L[i] - 1) * f - b, dq_dL = 2 * f;
+            const double dL = 0.5 * (q + L[i] * dq_dL);
+            s.N[a] = 0.5 * L[i] * q;
+            s.dxi[a] = dL * kDLdxi[i];
+            s.deta[a] = dL * kDLdeta[i];
+            s.dzeta[a] = 0.5 * L[i] * ((2 * L[i] - 1) * sz + 2 * zeta);
+        }
+        for (int m = 0; m < 3; ++m) {
+            // Mid-edge of the triangle at zeta = sz: 2 L_i L_j (1 + sz zeta).
+            const int a = 6 + 3 * h + m, i = kWedgeEdge[m][0], j = kWedgeEdge[m][1];
+            s.N[a] = 2 * L[i] * L[j] * f;
+            s.dxi[a] = 2 * (kDLdxi[i] * L[j] + L[i] * kDLdxi[j]) * f;
+            s.deta[a] = 2 * (kDLdeta[i] * L[j] + L[i] * kDLdeta[j]) * f;
+            s.dzeta[a] = 2 * L[i] * L[j] * sz;
+        }
+    }
+    for (int m = 0; m < 3; ++m) {
+        // Vertical mid-edge over triangle corner m: L_m (1 - zeta^2).
+        const int a = 12 + m, i = m;
+        s.N[a] = L[i] * b;
+        s.dxi[a] = kDLdxi[i] * b;
+        s.deta[a] = kDLdeta[i] * b;
+        s.dzeta[a] = -2 * zeta * L[i];
+    }
 }
 
 std::vector<Shape3D> tabulate(mesh::SolidType t) {
@@ -34,12 +104,21 @@ std::vector<Shape3D> tabulate(mesh::SolidType t) {
 std::array<double, 3> solid_node_coordinates(mesh::SolidType type, int a) {
     const int n = mesh::nodes_per_element(type);
     if (a < 0 || a >= n) throw UsageError("solid_node_coordinates: local node " + std::to_string(a) + " out of range");
+    if (mesh::is_wedge(type)) return {kWedge[a][0], kWedge[a][1], kWedge[a][2]};
     if (a < 8) return {kCorner[a][0], kCorner[a][1], kCorner[a][2]};
     return {kEdge[a - 8][0], kEdge[a - 8][1], kEdge[a - 8][2]};
 }
 
 Shape3D shape3d_at(mesh::SolidType type, double xi, double eta, double zeta) {
     Shape3D s;
+    if (type == mesh::SolidType::W6) {
+        wedge6(xi, eta, zeta, s);
+        return s;
+    }
+    if (type == mesh::SolidType::W15) {
+        wedge15(xi, eta, zeta, s);
+        return s;
+    }
     if (type == mesh::SolidType::H8) {
         s.n = 8;
         for (int a = 0; a < 8; ++a) {
@@ -88,24 +167,43 @@ Shape3D shape3d_at(mesh::SolidType type, double xi, double eta, double zeta) {
     return s;
 }
 
-int solid_gauss_points_per_direction(mesh::SolidType type) { return type == mesh::SolidType::H8 ? 2 : 3; }
+int solid_gauss_points_per_direction(mesh::SolidType type) {
+    return type == mesh::SolidType::H8 || type == mesh::SolidType::W6 ? 2 : 3;
+}
 
 const std::vector<Point3D>& solid_rule(mesh::SolidType type) {
-    static const std::vector<Point3D> h8 = make_rule(2), h20 = make_rule(3);
-    return type == mesh::SolidType::H8 ? h8 : h20;
+    static const std::vector<Point3D> h8 = make_rule(2), h20 = make_rule(3), w6 = make_wedge_rule(2, 2),
+                                      w15 = make_wedge_rule(5, 3);
+    switch (type) {
+        case mesh::SolidType::H8: return h8;
+        case mesh::SolidType::H20: return h20;
+        case mesh::SolidType::W6: return w6;
+        case mesh::SolidType::W15: return w15;
+    }
+    throw UsageError("solid_rule: unknown element type");
 }
 
 const std::vector<Shape3D>& solid_rule_shapes(mesh::SolidType type) {
-    static const std::vector<Shape3D> h8 = tabulate(mesh::SolidType::H8), h20 = tabulate(mesh::SolidType::H20);
-    return type == mesh::SolidType::H8 ? h8 : h20;
+    static const std::vector<Shape3D> h8 = tabulate(mesh::SolidType::H8), h20 = tabulate(mesh::SolidType::H20),
+                                      w6 = tabulate(mesh::SolidType::W6), w15 = tabulate(mesh::SolidType::W15);
+    switch (type) {
+        case mesh::SolidType::H8: return h8;
+        case mesh::SolidType::H20: return h20;
+        case mesh::SolidType::W6: return w6;
+        case mesh::SolidType::W15: return w15;
+    }
+    throw UsageError("solid_rule_shapes: unknown element type");
 }
 
 SolidGeometry solid_geometry(const mesh::SolidMesh& m, int element) {
     SolidGeometry g;
-    g.type = m.type;
-    g.n = mesh::nodes_per_element(m.type);
-    if (element < 0 || element >= m.num_elements() || m.elements.cols() != g.n)
+    if (element < 0 || element >= m.num_elements())
         throw UsageError("solid_geometry: element " + std::to_string(element) + " out of range");
+    g.type = m.element_type(element);
+    g.n = mesh::nodes_per_element(g.type);
+    if (m.elements.cols() < g.n)
+        throw UsageError("solid_geometry: element " + std::to_string(element) + " has " +
+                         std::to_string(m.elements.cols()) + " node columns for a " + mesh::to_string(g.type));
     for (int a = 0; a < g.n; ++a) {
         const int node = m.elements(element, a);
         g.x[a] = m.nodes(node, 0);

@@ -1,8 +1,13 @@
-// Three-dimensional isoparametric hexahedra of the solid mesh (Model 1): H8 trilinear and
-// H20 serendipity. Natural coordinates (xi, eta, zeta) in [-1, 1]^3; node order as in
+// Three-dimensional isoparametric elements of the solid mesh (Model 1): hexahedra H8
+// (trilinear) and H20 (serendipity), and the wedges where the section reaches the axis,
+// W6 (linear triangle x linear) and W15 (quadratic serendipity wedge).
+// Hexahedra: natural coordinates (xi, eta, zeta) in [-1, 1]^3; node order as in
 // mesh/solid_mesh.hpp (VTK/Abaqus: corners of the face zeta = -1 counter-clockwise from
 // (-1,-1,-1), then those of zeta = +1; H20 then the mid-edge nodes of the edges 0-1, 1-2,
 // 2-3, 3-0, 4-5, 5-6, 6-7, 7-4, 0-4, 1-5, 2-6, 3-7).
+// Wedges: (xi, eta) on the triangle (0,0), (1,0), (0,1), zeta in [-1, 1]; corners 0-1-2
+// at zeta = -1 in that order, 3-4-5 above them; W15 then the mid-edge nodes of 0-1, 1-2,
+// 2-0, 3-4, 4-5, 5-3, 0-3, 1-4, 2-5 (Abaqus C3D15).
 #pragma once
 #include "mesh/solid_mesh.hpp"
 
@@ -28,14 +33,17 @@ struct Point3D {
     double xi, eta, zeta, w;
 };
 
-// Full Gauss rule of the element type: 2x2x2 for H8, 3x3x3 for H20 (exact for the mass
-// of an undistorted element); xi fastest, then eta, then zeta. Built once.
+// Full Gauss rule of the element type, exact for the mass of an undistorted element:
+// 2x2x2 for H8, 3x3x3 for H20 (xi fastest, then eta, then zeta); for wedges a triangle
+// rule times Gauss-Legendre along zeta (triangle point fastest): W6 3-point (degree 2) x 2,
+// W15 7-point (degree 5) x 3. Built once.
+// Points along zeta (hexahedra: along each direction).
 int solid_gauss_points_per_direction(mesh::SolidType type);
 const std::vector<Point3D>& solid_rule(mesh::SolidType type);
 // shape3d_at() at every point of solid_rule(type), in the same order (tabulated once).
 const std::vector<Shape3D>& solid_rule_shapes(mesh::SolidType type);
 
-// The element's node coordinates.
+// The element's node coordinates (element_node_count(element) of them).
 struct SolidGeometry {
     mesh::SolidType type = mesh::SolidType::H8;
     int n = 0;

@@ -5,10 +5,14 @@
 #include <cstdlib>
 #include <istream>
 #include <sstream>
+#include <stdexcept>
 
 namespace ew::geometry {
 
 namespace {
+
+// Lengths beyond this [m] are refused, as for a profile (geometry::check_size).
+constexpr double kMaxLength = 10.0;
 
 std::string trim(const std::string& s) {
     auto a = s.find_first_not_of(" \t\r");
@@ -50,13 +54,24 @@ int KeyValues::line_of(const std::string& key) const {
 }
 
 void KeyValues::read_numbers(const std::map<std::string, double*>& numeric, const std::string& unit) const {
+    // Lengths of a wheel or an axle beyond 10 m are a typo or a unit mistake; refusing them
+    // here also keeps what is built from them finite (a 1e12 mm rim would be sampled every
+    // 0.5 mm by the wheel reader: a hang, found by fuzzing).
+    double metres = 0;
+    if (unit == "mm") metres = 1e-3;
+    else if (unit == "m") metres = 1.0;
+    else throw std::logic_error("KeyValues::read_numbers: unit '" + unit + "' is not a length unit (mm, m)");
+    const double limit = kMaxLength / metres;
     for (const auto& [key, place] : numeric) {
         if (!has(key)) continue;
         const std::string& v = value(key);
         char* end = nullptr;
         const double x = std::strtod(v.c_str(), &end);
-        if (end != v.c_str() + v.size() || !std::isfinite(x))
+        if (v.empty() || end != v.c_str() + v.size() || !std::isfinite(x))
             throw error(line_of(key), "key '" + key + "': expected a number in " + unit + ", got '" + v + "'");
+        if (std::abs(x) > limit)
+            throw error(line_of(key), "key '" + key + "' = " + v + " " + unit + " is beyond " + format_number(limit) +
+                                          " " + unit + " (10 m): check the value and its unit");
         *place = x;
     }
 }

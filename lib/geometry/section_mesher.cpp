@@ -13,6 +13,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <map>
 #include <numeric>
 
@@ -102,21 +103,184 @@ Boundary make_boundary(const Profile& p, double h) {
     return b;
 }
 
+
+// Sections that reach the axis (a solid axle, a wheelset): triangles split into quads
+// would leave quads touching the axis at one corner, which revolve into solids that are
+// neither hexahedra nor wedges. So a strip 0 <= r <= r_s along each run of the profile on
+// the axis is cut off before triangulating and filled with structured quads whose columns
+// are the nodes the triangulated part puts on r = r_s: every element touching the axis then
+// does so along an edge.
+struct AxisStrip {
+    double z_a = 0, z_b = 0;  // its end faces (z_a < z_b), vertical from the axis
+};
+
+struct AxisPlan {
+    double r_s = 0;  // height of the strips
+    int rows = 0;    // quads across a strip
+    std::vector<AxisStrip> strips;
+    Profile upper;                 // the profile with every strip cut off along r = r_s
+    std::vector<int> upper_index;  // profile vertex -> vertex of `upper` (-1: on the axis)
+};
+
+std::string mm_coordinates(const Point& v) {
+    char b[64];
+    std::snprintf(b, sizeof b, "(%.6g, %.6g) mm", v.z * 1e3, v.r * 1e3);
+    return b;
+}
+
+// Empty plan when no vertex is on the axis. DataError when an edge leaves the axis other
+// than at constant z: the strip needs end faces perpendicular to the axis.
+AxisPlan plan_axis_strips(const Profile& p, double size) {
+    AxisPlan a;
+    const int n = p.size();
+    auto on_axis = [&](int i) { return p.vertices[static_cast<size_t>((i % n + n) % n)].r == 0.0; };
+    double r_min = INFINITY;
+    bool any = false;
+    for (const Point& v : p.vertices) {
+        if (v.r == 0.0) any = true;
+        else r_min = std::min(r_min, v.r);
+    }
+    if (!any) return a;
+    for (int i = 0; i < n; ++i) {
+        const int j = (i + 1) % n;
+        if (on_axis(i) != on_axis(j) && p.vertices[static_cast<size_t>(i)].z != p.vertices[static_cast<size_t>(j)].z) {
+            const int off = on_axis(i) ? j : i, at = on_axis(i) ? i : j;
+            const int line = p.line[static_cast<size_t>(off)];
+            throw DataError(p.source + (line > 0 ? ":" + std::to_string(line) : std::string()) + ": the edge from " +
+                            mm_coordinates(p.vertices[static_cast<size_t>(off)]) + " to the axis at " +
+                            mm_coordinates(p.vertices[static_cast<size_t>(at)]) +
+                            " is not perpendicular to it; a section reaching the axis must leave it by end faces of "
+                            "constant z (the strip along the axis is meshed with rectangles)");
+        }
+    }
+    // Below every other vertex, so no other edge enters the strip; about two elements high,
+    // in rows no higher than the quads above are wide.
+    a.r_s = std::min(2.0 * size, 0.5 * r_min);
+    a.rows = std::max(1, static_cast<int>(std::ceil(a.r_s / size - 1e-9)));
+    int s = 0;  // the upper outline starts just after a run, on a vertex that stays
+    while (!(on_axis(s - 1) && !on_axis(s))) ++s;
+    a.upper.source = p.source;
+    a.upper_index.assign(static_cast<size_t>(n), -1);
+    auto add = [&](const Point& q, bool fixed, int line) {
+        a.upper.vertices.push_back(q);
+        a.upper.fixed.push_back(fixed);
+        a.upper.line.push_back(line);
+    };
+    for (int c = 0; c < n; ++c) {
+        const int i = (s + c) % n;
+        if (!on_axis(i)) {
+            a.upper_index[static_cast<size_t>(i)] = a.upper.size();
+            add(p.vertices[static_cast<size_t>(i)], p.fixed[static_cast<size_t>(i)], p.line[static_cast<size_t>(i)]);
+            continue;
+        }
+        if (on_axis(i - 1)) continue;  // inside a run already lifted
+        // The run i, i+1, ... on the axis (z increasing: the section lies above it) is
+        // lifted to r = r_s; its vertices stay columns of the strip.
+        AxisStrip st;
+        st.z_a = p.vertices[static_cast<size_t>(i)].z;
+        for (int k = i;; k = (k + 1) % n) {
+            const Point& v = p.vertices[static_cast<size_t>(k)];
+            if (k != i && !(v.z > a.upper.vertices.back().z)) throw std::logic_error("mesh_section: axis run not in increasing z");
+            add({v.z, a.r_s}, true, p.line[static_cast<size_t>(k)]);
+            st.z_b = v.z;
+            if (!on_axis(k + 1)) break;
+        }
+        a.strips.push_back(st);
+    }
+    auto remap = [&](int i) {
+        if (i < 0) return -1;
+        const int u = a.upper_index[static_cast<size_t>(i)];
+        if (u < 0) throw std::logic_error("mesh_section: a named point of the profile is on the axis");
+        return u;
+    };
+    a.upper.contact = remap(p.contact);
+    a.upper.tread_first = remap(p.tread_first);
+    a.upper.tread_last = remap(p.tread_last);
+    a.upper.flange_back_first = remap(p.flange_back_first);
+    a.upper.flange_back_last = remap(p.flange_back_last);
+    return a;
+}
+
+// Fills the strips below the triangulated part with quads (counter-clockwise in (z, r)) and
+// returns the boundary of the whole: `upper`'s with each line r = r_s replaced by the strip's
+// end faces and axis. at_profile of the result refers to the original profile p.
+Boundary fill_axis_strips(const AxisPlan& ax, const Profile& p, const Boundary& upper, std::vector<Point>& nodes,
+                          std::vector<std::array<int, 8>>& quads) {
+    const double r_s = ax.r_s;
+    // Nodes on r = r_s: triangle corners on that constrained line (CGAL splits a constrained
+    // segment at its midpoint, exact in r here) and the midpoints of the triangle edges on it.
+    std::vector<std::vector<int>> grid_top(ax.strips.size());
+    for (int i = 0; i < static_cast<int>(nodes.size()); ++i)
+        for (size_t s = 0; s < ax.strips.size(); ++s)
+            if (nodes[static_cast<size_t>(i)].r == r_s && nodes[static_cast<size_t>(i)].z >= ax.strips[s].z_a &&
+                nodes[static_cast<size_t>(i)].z <= ax.strips[s].z_b)
+                grid_top[s].push_back(i);
+    std::vector<std::vector<Point>> strip_boundary(ax.strips.size());
+    for (size_t s = 0; s < ax.strips.size(); ++s) {
+        std::vector<int>& top = grid_top[s];
+        std::sort(top.begin(), top.end(), [&](int x, int y) { return nodes[static_cast<size_t>(x)].z < nodes[static_cast<size_t>(y)].z; });
+        const size_t nz = top.size();
+        if (nz < 2 || nodes[static_cast<size_t>(top.front())].z != ax.strips[s].z_a ||
+            nodes[static_cast<size_t>(top.back())].z != ax.strips[s].z_b)
+            throw NumericalError(p.source + ": the mesh lost the line r = " + std::to_string(r_s * 1e3) + " mm above the axis");
+        // grid[j][i]: the node at (z_i, r_s j / rows); the top row is the triangulated part's.
+        std::vector<std::vector<int>> grid(static_cast<size_t>(ax.rows + 1));
+        grid.back() = top;
+        for (int j = 0; j < ax.rows; ++j)
+            for (size_t i = 0; i < nz; ++i) {
+                grid[static_cast<size_t>(j)].push_back(static_cast<int>(nodes.size()));
+                nodes.push_back({nodes[static_cast<size_t>(top[i])].z, r_s * j / ax.rows});
+            }
+        for (int j = 0; j < ax.rows; ++j)
+            for (size_t i = 0; i + 1 < nz; ++i) {
+                const auto& lo = grid[static_cast<size_t>(j)];
+                const auto& hi = grid[static_cast<size_t>(j + 1)];
+                quads.push_back({lo[i], lo[i + 1], hi[i + 1], hi[i], -1, -1, -1, -1});
+            }
+        // From below (z_a, r_s) down the end face, along the axis, up to below (z_b, r_s).
+        auto& sb = strip_boundary[s];
+        for (int j = ax.rows - 1; j >= 0; --j) sb.push_back(nodes[static_cast<size_t>(grid[static_cast<size_t>(j)].front())]);
+        for (size_t i = 1; i < nz; ++i) sb.push_back(nodes[static_cast<size_t>(grid[0][i])]);
+        for (int j = 1; j < ax.rows; ++j) sb.push_back(nodes[static_cast<size_t>(grid[static_cast<size_t>(j)].back())]);
+    }
+    Boundary whole;
+    std::vector<int> whole_of_upper(upper.pts.size(), -1);
+    for (size_t k = 0; k < upper.pts.size(); ++k) {
+        const Point q = upper.pts[k];
+        whole_of_upper[k] = static_cast<int>(whole.pts.size());
+        whole.pts.push_back(q);
+        for (size_t s = 0; s < ax.strips.size(); ++s) {
+            if (!(q == Point{ax.strips[s].z_a, r_s})) continue;
+            whole.pts.insert(whole.pts.end(), strip_boundary[s].begin(), strip_boundary[s].end());
+            const Point end{ax.strips[s].z_b, r_s};
+            while (k + 1 < upper.pts.size() && !(upper.pts[k + 1] == end)) ++k;  // the line itself is interior
+        }
+    }
+    whole.at_profile.assign(static_cast<size_t>(p.size()), -1);
+    for (int i = 0; i < p.size(); ++i) {
+        const int u = ax.upper_index[static_cast<size_t>(i)];
+        const int b = u < 0 ? -1 : upper.at_profile[static_cast<size_t>(u)];
+        whole.at_profile[static_cast<size_t>(i)] = b < 0 ? -1 : whole_of_upper[static_cast<size_t>(b)];
+    }
+    return whole;
+}
+
 }  // namespace
 
 mesh::SectionMesh mesh_section(const Profile& p, const MeshOptions& opt, MeshReport* report) {
     if (!(opt.size > 0) || !std::isfinite(opt.size)) throw UsageError("--size must be positive");
     if (p.contact < 0 || p.tread_first < 0) throw std::logic_error("mesh_section: profile without named points");
     const double h = kTriangleToQuad * opt.size;
-    Boundary bd = make_boundary(p, h);
-    const auto nb = bd.pts.size();
+    const AxisPlan ax = plan_axis_strips(p, opt.size);
+    Boundary bd = make_boundary(ax.strips.empty() ? p : ax.upper, h);
+    const auto nt = bd.pts.size();
 
     CDT cdt;
     std::vector<CDT::Vertex_handle> vh;
     for (auto& q : bd.pts) vh.push_back(cdt.insert(K::Point_2(q.z, q.r)));
-    if (cdt.number_of_vertices() != nb)
+    if (cdt.number_of_vertices() != nt)
         throw NumericalError(p.source + ": two boundary points coincide after re-sampling; try a smaller --size");
-    for (size_t k = 0; k < nb; ++k) cdt.insert_constraint(vh[k], vh[(k + 1) % nb]);
+    for (size_t k = 0; k < nt; ++k) cdt.insert_constraint(vh[k], vh[(k + 1) % nt]);
     CGAL::refine_Delaunay_mesh_2(cdt, Criteria(kShapeBound, h));
 
     // Triangle corners numbered in CGAL's deterministic face order.
@@ -159,6 +323,9 @@ mesh::SectionMesh mesh_section(const Profile& p, const MeshOptions& opt, MeshRep
         quads.push_back({t[1], m12, g, m01, -1, -1, -1, -1});
         quads.push_back({t[2], m20, g, m12, -1, -1, -1, -1});
     }
+    // Before the mid-side nodes, so that the strips share them with the quads above.
+    if (!ax.strips.empty()) bd = fill_axis_strips(ax, p, bd, nodes, quads);
+    const auto nb = bd.pts.size();
     mid.clear();  // from here on, midpoints are the Q8 mid-side nodes of quad edges
     const bool q8 = opt.type == mesh::ElementType::Q8;
     if (q8)

@@ -1,6 +1,10 @@
 // Meshes a validated section profile with quadrilaterals: CGAL constrained Delaunay
 // refinement into triangles (min angle ~20.7 deg), each triangle split into three quads
 // (edge midpoints + centroid), which keeps the mesh conforming and all-quad.
+// A section reaching the axis (r = 0) has a structured strip of rectangles along each run
+// on the axis, r_s = min(2 size, half the smallest radius of the other vertices) high, in
+// rows no higher than `size`, whose columns are the triangulated part's nodes on r = r_s:
+// every element touching the axis does so along a whole edge (so it revolves into wedges).
 #pragma once
 #include "geometry/profile.hpp"
 #include "mesh/section_mesh.hpp"
@@ -29,7 +33,8 @@ struct MeshReport {
 
 // Deterministic: nodes sorted along the longer side of the bounding box, then the other
 // coordinate; elements in CGAL's (single-threaded, deterministic) face order.
-// NumericalError naming the element if one is inverted or degenerate.
+// NumericalError naming the element if one is inverted or degenerate. DataError naming the
+// vertex when an edge leaves the axis other than at constant z (the strip needs end faces).
 mesh::SectionMesh mesh_section(const Profile& p, const MeshOptions& opt, MeshReport* report = nullptr);
 
 }  // namespace ew::geometry

@@ -14,13 +14,19 @@ std::string text_or_empty(const MatFile& f, const std::string& name) {
     return s ? *s : "";
 }
 
+// A header and nothing after it is what a stream cut at byte 128 looks like.
+std::string no_variables(const MatFile& file) {
+    if (file.bytes_read() == 128) return "the input ends after the 128-byte MAT-file header (truncated?)";
+    return "it has no variables";
+}
+
 // The kind of `file`, or a DataError saying why it has none.
 std::string kind_of(const MatFile& file, const std::string& source) {
     if (!file.has("kind")) {
         std::string names;
         for (const Variable& v : file.variables()) names += (names.empty() ? "" : ", ") + v.name;
         throw DataError(source + ": not an eulerwheel container (no 'kind' variable); " +
-                        (names.empty() ? std::string("it has no variables") : "it has variables " + names));
+                        (names.empty() ? no_variables(file) : "it has variables " + names));
     }
     const std::string* k = std::get_if<std::string>(&file.get("kind"));
     if (!k) throw DataError(source + ": not an eulerwheel container (its 'kind' variable is not text)");

@@ -11,6 +11,26 @@ namespace {
 // Gmsh's 20-node hexahedron lists the edges 0-1, 0-3, 0-4, 1-2, 1-5, 2-3, 2-6, 3-7, 4-5,
 // 4-7, 5-6, 6-7; position j of Gmsh's element holds our (VTK-ordered) node kGmshH20[j].
 constexpr std::array<int, 20> kGmshH20 = {0, 1, 2, 3, 4, 5, 6, 7, 8, 11, 16, 9, 17, 10, 18, 19, 12, 15, 13, 14};
+// Gmsh's 6-node prism has our corner order; its 15-node prism lists the edges 0-1, 0-2,
+// 0-3, 1-2, 1-4, 2-5, 3-4, 3-5, 4-5 (ours: Abaqus C3D15's 0-1, 1-2, 2-0, 3-4, 4-5, 5-3,
+// 0-3, 1-4, 2-5).
+constexpr std::array<int, 15> kGmshW15 = {0, 1, 2, 3, 4, 5, 6, 8, 12, 7, 13, 14, 9, 11, 10};
+
+// Gmsh element type and our node at each of its positions.
+struct GmshCell {
+    const char* head;  // " type 2 1 1": two tags, physical 1 ("wheel"), elementary 1
+    const int* order;  // nullptr: our order
+};
+
+GmshCell gmsh_cell(mesh::SolidType t) {
+    switch (t) {
+        case mesh::SolidType::H8: return {" 5 2 1 1", nullptr};
+        case mesh::SolidType::H20: return {" 17 2 1 1", kGmshH20.data()};
+        case mesh::SolidType::W6: return {" 6 2 1 1", nullptr};
+        case mesh::SolidType::W15: return {" 18 2 1 1", kGmshW15.data()};
+    }
+    return {"", nullptr};
+}
 
 struct Group {
     int tag;
@@ -45,13 +65,14 @@ std::string gmsh_text(const mesh::SolidMesh& m) {
     for (const auto& g : groups) total += g.nodes->size();
     o += "$EndNodes\n$Elements\n" + std::to_string(total) + "\n";
     std::int64_t id = 0;
-    const char* head = m.type == mesh::SolidType::H8 ? " 5 2 1 1" : " 17 2 1 1";
     for (int e = 0; e < ne; ++e) {
+        const mesh::SolidType t = m.element_type(e);
+        const GmshCell cell = gmsh_cell(t);
         text::append_int(o, ++id);
-        o += head;
-        for (int a = 0; a < npe; ++a) {
+        o += cell.head;
+        for (int a = 0, n = mesh::nodes_per_element(t); a < n; ++a) {
             o += ' ';
-            text::append_int(o, m.elements(e, m.type == mesh::SolidType::H8 ? a : kGmshH20[static_cast<size_t>(a)]) + 1);
+            text::append_int(o, m.elements(e, cell.order ? cell.order[a] : a) + 1);
         }
         o += '\n';
     }

@@ -29,11 +29,21 @@ std::string inp_text(const mesh::SolidMesh& m, const InpOptions& opt) {
         throw UsageError("inp export: material E > 0, rho > 0, -1 < nu < 0.5 required");
     if (opt.frequencies < 1) throw UsageError("inp export: at least one frequency");
     const int n = m.num_nodes(), ne = m.num_elements(), npe = mesh::nodes_per_element(m.type);
-    const char* type = m.type == mesh::SolidType::H8 ? "C3D8" : "C3D20";
+    // One *ELEMENT block per element type present, hexahedra first; a mesh of hexahedra
+    // only keeps its single block in ELSET=WHEEL, with wedges each type has its own set
+    // and WHEEL is their union.
+    const mesh::SolidType hex = m.type, wedge = mesh::wedge_of(m.type);
+    int counts[2] = {0, 0};
+    for (int e = 0; e < ne; ++e) ++counts[mesh::is_wedge(m.element_type(e)) ? 1 : 0];
+    const bool mixed = counts[1] > 0;
+    const char* hex_name = hex == mesh::SolidType::H8 ? "C3D8" : "C3D20";
+    const char* wedge_name = wedge == mesh::SolidType::W6 ? "C3D6" : "C3D15";
     std::string o;
     o.reserve(static_cast<size_t>(n) * 70 + static_cast<size_t>(ne) * (npe * 8 + 16) + 4096);
-    o += "*HEADING\neulerwheel solid mesh: " + std::to_string(n) + " nodes, " + std::to_string(ne) + " " + type + " elements, " +
-         std::to_string(m.sectors) + " sectors; SI units (m, kg, s, Pa)\n";
+    o += "*HEADING\neulerwheel solid mesh: " + std::to_string(n) + " nodes, ";
+    if (!mixed) o += std::to_string(ne) + " " + hex_name + " elements, ";
+    else o += std::to_string(counts[0]) + " " + hex_name + " and " + std::to_string(counts[1]) + " " + wedge_name + " elements, ";
+    o += std::to_string(m.sectors) + " sectors; SI units (m, kg, s, Pa)\n";
     o += "*NODE, NSET=NALL\n";
     for (int i = 0; i < n; ++i) {
         text::append_int(o, i + 1);
@@ -43,18 +53,24 @@ std::string inp_text(const mesh::SolidMesh& m, const InpOptions& opt) {
         }
         o += '\n';
     }
-    o += "*ELEMENT, TYPE=";
-    o += type;
-    o += ", ELSET=WHEEL\n";
-    for (int e = 0; e < ne; ++e) {
-        text::append_int(o, e + 1);
-        for (int a = 0; a < npe; ++a) {
-            o += ", ";
-            if (a == 15) o += '\n';  // element number + 15 nodes on the first line
-            text::append_int(o, m.elements(e, a) + 1);
+    for (int w = 0; w < 2; ++w) {
+        if (counts[w] == 0) continue;
+        o += "*ELEMENT, TYPE=";
+        o += w ? wedge_name : hex_name;
+        o += mixed ? (w ? ", ELSET=WHEEL_WEDGES\n" : ", ELSET=WHEEL_HEXAHEDRA\n") : ", ELSET=WHEEL\n";
+        for (int e = 0; e < ne; ++e) {
+            const mesh::SolidType t = m.element_type(e);
+            if (mesh::is_wedge(t) != (w == 1)) continue;
+            text::append_int(o, e + 1);
+            for (int a = 0, k = mesh::nodes_per_element(t); a < k; ++a) {
+                o += ", ";
+                if (a == 15) o += '\n';  // element number + 15 nodes on the first line
+                text::append_int(o, m.elements(e, a) + 1);
+            }
+            o += '\n';
         }
-        o += '\n';
     }
+    if (mixed) o += counts[0] ? "*ELSET, ELSET=WHEEL\nWHEEL_HEXAHEDRA, WHEEL_WEDGES\n" : "*ELSET, ELSET=WHEEL\nWHEEL_WEDGES\n";
     node_set(o, "TREAD", m.tread_nodes);
     node_set(o, "CONTACT", m.contact_nodes);
     node_set(o, "FLANGE_BACK", m.flange_back_nodes);

@@ -1,5 +1,6 @@
 // The solid mesh as a CalculiX/Abaqus input deck (.inp), ready for `ccx`: *NODE,
-// *ELEMENT (C3D8 or C3D20, ELSET=WHEEL), the node sets TREAD, CONTACT and FLANGE_BACK, an
+// *ELEMENT (C3D8 or C3D20, ELSET=WHEEL; with wedges the hexahedra in WHEEL_HEXAHEDRA, the
+// C3D6 or C3D15 wedges in WHEEL_WEDGES and WHEEL their union), the node sets TREAD, CONTACT and FLANGE_BACK, an
 // isotropic material (the default steel of the axi model unless given), a solid section
 // and a free-free *FREQUENCY step. SI units: m, kg, s, Pa (frequencies in Hz).
 #pragma once

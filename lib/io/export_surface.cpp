@@ -18,18 +18,31 @@ namespace {
 
 // Faces of the VTK/Abaqus hexahedron, corners counter-clockwise seen from outside.
 constexpr int kFaces[6][4] = {{0, 3, 2, 1}, {4, 5, 6, 7}, {0, 1, 5, 4}, {1, 2, 6, 5}, {2, 3, 7, 6}, {3, 0, 4, 7}};
+// Faces of the (Abaqus-ordered) wedge, the same way round: the triangles, then the quads;
+// -1 ends a triangle.
+constexpr int kWedgeFaces[5][4] = {{0, 2, 1, -1}, {3, 4, 5, -1}, {0, 1, 4, 3}, {1, 2, 5, 4}, {2, 0, 3, 5}};
 
-// H20 edge node between corners a and b.
-int edge_node(int a, int b) {
-    static constexpr int kEdges[12][3] = {{0, 1, 8},   {1, 2, 9},   {2, 3, 10},  {3, 0, 11},  {4, 5, 12},  {5, 6, 13},
-                                          {6, 7, 14},  {7, 4, 15},  {0, 4, 16},  {1, 5, 17},  {2, 6, 18},  {3, 7, 19}};
-    for (const auto& e : kEdges)
+// Quadratic elements' edge node between corners a and b.
+int edge_node(bool wedge, int a, int b) {
+    static constexpr int kHexEdges[12][3] = {{0, 1, 8},   {1, 2, 9},   {2, 3, 10},  {3, 0, 11},  {4, 5, 12},  {5, 6, 13},
+                                             {6, 7, 14},  {7, 4, 15},  {0, 4, 16},  {1, 5, 17},  {2, 6, 18},  {3, 7, 19}};
+    static constexpr int kWedgeEdges[9][3] = {{0, 1, 6}, {1, 2, 7}, {2, 0, 8}, {3, 4, 9}, {4, 5, 10},
+                                              {5, 3, 11}, {0, 3, 12}, {1, 4, 13}, {2, 5, 14}};
+    const auto* edges = wedge ? kWedgeEdges : kHexEdges;
+    const int count = wedge ? 9 : 12;
+    for (int k = 0; k < count; ++k) {
+        const auto& e = edges[k];
         if ((e[0] == a && e[1] == b) || (e[0] == b && e[1] == a)) return e[2];
-    throw std::logic_error("not a hexahedron edge");
+    }
+    throw std::logic_error("not an element edge");
 }
 
+int face_count(bool wedge) { return wedge ? 5 : 6; }
+const int* face_of(bool wedge, int f) { return wedge ? kWedgeFaces[f] : kFaces[f]; }
+int face_corners(bool wedge, int f) { return wedge && f < 2 ? 3 : 4; }
+
 struct FaceRef {
-    std::array<int, 4> key;  // sorted corner nodes
+    std::array<int, 4> key;  // sorted corner nodes (a triangle's first entry -1)
     int element, face;
     bool operator<(const FaceRef& o) const {
         return key != o.key ? key < o.key : (element != o.element ? element < o.element : face < o.face);
@@ -149,13 +162,16 @@ SurfaceTriangles boundary_triangles(const mesh::SolidMesh& m) {
     const int ne = m.num_elements();
     std::vector<FaceRef> faces;
     faces.reserve(static_cast<size_t>(ne) * 6);
-    for (int e = 0; e < ne; ++e)
-        for (int f = 0; f < 6; ++f) {
-            FaceRef r{{}, e, f};
-            for (int c = 0; c < 4; ++c) r.key[c] = m.elements(e, kFaces[f][c]);
+    for (int e = 0; e < ne; ++e) {
+        const bool wedge = mesh::is_wedge(m.element_type(e));
+        for (int f = 0; f < face_count(wedge); ++f) {
+            FaceRef r{{-1, -1, -1, -1}, e, f};
+            const int* c = face_of(wedge, f);
+            for (int k = 0; k < face_corners(wedge, f); ++k) r.key[static_cast<size_t>(k)] = m.elements(e, c[k]);
             std::sort(r.key.begin(), r.key.end());
             faces.push_back(r);
         }
+    }
     std::sort(faces.begin(), faces.end());
 
     // Boundary faces in (element, face) order, as local node lists.
@@ -170,26 +186,41 @@ SurfaceTriangles boundary_triangles(const mesh::SolidMesh& m) {
 
     const bool quadratic = m.type == mesh::SolidType::H20;
     std::vector<std::array<int, 3>> tri;  // solid node numbers
+    std::vector<int> per_face;
     tri.reserve(boundary.size() * (quadratic ? 6 : 2));
+    per_face.reserve(boundary.size());
     for (auto [e, f] : boundary) {
+        const bool wedge = mesh::is_wedge(m.element_type(e));
+        const int* local = face_of(wedge, f);
+        const int nc = face_corners(wedge, f);
+        const size_t before = tri.size();
         int c[4];
-        for (int k = 0; k < 4; ++k) c[k] = m.elements(e, kFaces[f][k]);
+        for (int k = 0; k < nc; ++k) c[k] = m.elements(e, local[k]);
         if (!quadratic) {
             tri.push_back({c[0], c[1], c[2]});
-            tri.push_back({c[0], c[2], c[3]});
+            if (nc == 4) tri.push_back({c[0], c[2], c[3]});
         } else {
             int mid[4];  // mid[k] between corners k and k+1
-            for (int k = 0; k < 4; ++k) mid[k] = m.elements(e, edge_node(kFaces[f][k], kFaces[f][(k + 1) % 4]));
-            tri.push_back({c[0], mid[0], mid[3]});
-            tri.push_back({mid[0], c[1], mid[1]});
-            tri.push_back({mid[1], c[2], mid[2]});
-            tri.push_back({mid[2], c[3], mid[3]});
-            tri.push_back({mid[0], mid[1], mid[2]});
-            tri.push_back({mid[0], mid[2], mid[3]});
+            for (int k = 0; k < nc; ++k) mid[k] = m.elements(e, edge_node(wedge, local[k], local[(k + 1) % nc]));
+            if (nc == 3) {
+                tri.push_back({c[0], mid[0], mid[2]});
+                tri.push_back({mid[0], c[1], mid[1]});
+                tri.push_back({mid[1], c[2], mid[2]});
+                tri.push_back({mid[0], mid[1], mid[2]});
+            } else {
+                tri.push_back({c[0], mid[0], mid[3]});
+                tri.push_back({mid[0], c[1], mid[1]});
+                tri.push_back({mid[1], c[2], mid[2]});
+                tri.push_back({mid[2], c[3], mid[3]});
+                tri.push_back({mid[0], mid[1], mid[2]});
+                tri.push_back({mid[0], mid[2], mid[3]});
+            }
         }
+        per_face.push_back(static_cast<int>(tri.size() - before));
     }
 
     SurfaceTriangles s;
+    s.face_triangles = std::move(per_face);
     std::vector<int> vertex_of(static_cast<size_t>(m.num_nodes()), -1);
     for (const auto& t : tri)
         for (int v : t) vertex_of[static_cast<size_t>(v)] = 0;

@@ -2,10 +2,12 @@
 // (binary), PLY (binary), OBJ (no material file), glTF 2 (.gltf with its .bin buffer) or
 // GLB: for viewers, CAD and 3-D printing, not for analysis (single-precision coordinates).
 //
-// Boundary faces are the element faces used by one element only, oriented outwards.
-// H8: each quadrilateral face -> 2 triangles; H20: each 8-node face -> 6 triangles
-// through its edge nodes (so the curved faces are followed). The triangles come face by
-// face: an H8 face's two triangles are consecutive, (c0, c1, c2) then (c0, c2, c3).
+// Boundary faces are the element faces used by one element only, oriented outwards:
+// quadrilaterals of hexahedra and wedges, triangles of wedges. Linear: a quadrilateral ->
+// 2 triangles, a triangle -> itself; quadratic: an 8-node face -> 6 triangles, a 6-node
+// face -> 4, through the edge nodes (so the curved faces are followed). The triangles
+// come face by face: a linear quadrilateral's two are consecutive, (c0, c1, c2) then
+// (c0, c2, c3).
 #pragma once
 #include "mesh/solid_mesh.hpp"
 
@@ -19,6 +21,7 @@ namespace ew::io {
 struct SurfaceTriangles {
     std::vector<int> nodes;                                   // the solid's node of each vertex, increasing
     Eigen::Matrix<int, Eigen::Dynamic, 3, Eigen::RowMajor> triangles;  // vertex indices, outward (counter-clockwise)
+    std::vector<int> face_triangles;                          // triangles of each boundary face, in order
 };
 SurfaceTriangles boundary_triangles(const mesh::SolidMesh& mesh);
 

@@ -35,6 +35,24 @@ void mask_array(std::string& out, const char* name, const std::vector<int>& set,
     out += "        </DataArray>\n";
 }
 
+// VTK's wedges run the other way round (VTK_WEDGE and VTK_QUADRATIC_WEDGE: the normal of
+// triangle 0-1-2 points away from 3-4-5; checked against VTK 9.1's cell volumes), so a
+// wedge's position j in VTK holds our (Abaqus-ordered) node kVtkW15[j]: the triangles
+// mirrored (1 <-> 2, 4 <-> 5) and their mid-edge nodes following the edges.
+constexpr int kVtkW15[15] = {0, 2, 1, 3, 5, 4, 8, 7, 6, 11, 10, 9, 12, 14, 13};
+
+// VTK cell type: 12 = VTK_HEXAHEDRON, 25 = VTK_QUADRATIC_HEXAHEDRON, 13 = VTK_WEDGE,
+// 26 = VTK_QUADRATIC_WEDGE.
+const char* vtk_type(mesh::SolidType t) {
+    switch (t) {
+        case mesh::SolidType::H8: return "12";
+        case mesh::SolidType::H20: return "25";
+        case mesh::SolidType::W6: return "13";
+        case mesh::SolidType::W15: return "26";
+    }
+    return "";
+}
+
 }  // namespace
 
 std::string vtu_text(const mesh::SolidMesh& m, const std::vector<PointField>& fields) {
@@ -80,22 +98,24 @@ std::string vtu_text(const mesh::SolidMesh& m, const std::vector<PointField>& fi
     o += "        </DataArray>\n      </Points>\n";
     o += "      <Cells>\n        <DataArray type=\"Int64\" Name=\"connectivity\" format=\"ascii\">\n";
     for (int e = 0; e < ne; ++e) {
-        for (int a = 0; a < npe; ++a) {
+        const mesh::SolidType t = m.element_type(e);
+        const bool wedge = mesh::is_wedge(t);
+        for (int a = 0, n = mesh::nodes_per_element(t); a < n; ++a) {
             if (a) o += ' ';
-            text::append_int(o, m.elements(e, a));
+            text::append_int(o, m.elements(e, wedge ? kVtkW15[a] : a));
         }
         o += '\n';
     }
     o += "        </DataArray>\n        <DataArray type=\"Int64\" Name=\"offsets\" format=\"ascii\">\n";
+    std::int64_t offset = 0;
     for (int e = 0; e < ne; ++e) {
-        text::append_int(o, static_cast<std::int64_t>(e + 1) * npe);
+        offset += m.element_node_count(e);
+        text::append_int(o, offset);
         o += (e % 10 == 9 || e == ne - 1) ? '\n' : ' ';
     }
-    // 12 = VTK_HEXAHEDRON, 25 = VTK_QUADRATIC_HEXAHEDRON.
-    const char* type = m.type == mesh::SolidType::H8 ? "12" : "25";
     o += "        </DataArray>\n        <DataArray type=\"UInt8\" Name=\"types\" format=\"ascii\">\n";
     for (int e = 0; e < ne; ++e) {
-        o += type;
+        o += vtk_type(m.element_type(e));
         o += (e % 20 == 19 || e == ne - 1) ? '\n' : ' ';
     }
     o += "        </DataArray>\n      </Cells>\n    </Piece>\n  </UnstructuredGrid>\n</VTKFile>\n";

@@ -2,6 +2,7 @@
 
 #include "core/errors.hpp"
 
+#include <cctype>
 #include <cerrno>
 #include <charconv>
 #include <cmath>
@@ -259,7 +260,10 @@ public:
                 case '"': s += '"'; break;
                 case '\\': s += '\\'; break;
                 case 'x': {
-                    if (k + 3 >= l.size()) fail("short \\x escape in text");
+                    // Exactly two hex digits (stoi would also take a sign or a space, or throw).
+                    auto hex = [](char h) { return std::isxdigit(static_cast<unsigned char>(h)) != 0; };
+                    if (k + 3 >= l.size() || !hex(l[k + 1]) || !hex(l[k + 2]))
+                        fail("\\x escape in text needs two hex digits");
                     s += static_cast<char>(std::stoi(l.substr(k + 1, 2), nullptr, 16));
                     k += 2;
                     break;
@@ -287,28 +291,53 @@ public:
             if (f.has(name)) fail("duplicate variable '" + name + "'");
             if (cls == "double" || cls == "complex" || cls == "int64") {
                 if (h.size() != 3) fail("unexpected text after the size");
-                Eigen::MatrixXd d;
-                Eigen::MatrixXcd z;
-                IntArray a;
-                if (cls == "double") d.resize(rows, cols);
-                else if (cls == "complex") z.resize(rows, cols);
-                else { a.rows = rows; a.cols = cols; a.data.resize(static_cast<std::size_t>(rows * cols)); }
+                // Values are collected row by row as they are read and the matrix is made at
+                // the end: a header claiming a huge size then costs what the input holds, not
+                // what it claims.
+                std::vector<double> re;
+                std::vector<cdouble> cz;
+                std::vector<std::int64_t> iv;
                 for (Eigen::Index i = 0; cols > 0 && i < rows; ++i) {
                     std::vector<std::string> t = tokens(need_line("row " + std::to_string(i + 1) + " of " + name));
                     if (static_cast<Eigen::Index>(t.size()) != cols)
                         fail(name + " row " + std::to_string(i + 1) + " has " + std::to_string(t.size()) + " values, expected " + std::to_string(cols));
                     for (Eigen::Index j = 0; j < cols; ++j) {
-                        if (cls == "double") d(i, j) = real(t[j]);
-                        else if (cls == "complex") z(i, j) = complex(t[j]);
-                        else a.data[static_cast<std::size_t>(i + j * rows)] = integer(t[j], INT64_MIN, INT64_MAX);
+                        if (cls == "double") re.push_back(real(t[j]));
+                        else if (cls == "complex") cz.push_back(complex(t[j]));
+                        else iv.push_back(integer(t[j], INT64_MIN, INT64_MAX));
                     }
                 }
-                if (cls == "double") f.set(name, std::move(d));
-                else if (cls == "complex") f.set(name, std::move(z));
-                else f.set(name, std::move(a));
+                // The rows were read in row-major order; containers are column-major.
+                auto at = [&](Eigen::Index i, Eigen::Index j) { return static_cast<std::size_t>(i * cols + j); };
+                if (cls == "double") {
+                    Eigen::MatrixXd d(rows, cols);
+                    for (Eigen::Index j = 0; j < cols; ++j)
+                        for (Eigen::Index i = 0; i < rows; ++i) d(i, j) = re[at(i, j)];
+                    f.set(name, std::move(d));
+                } else if (cls == "complex") {
+                    Eigen::MatrixXcd z(rows, cols);
+                    for (Eigen::Index j = 0; j < cols; ++j)
+                        for (Eigen::Index i = 0; i < rows; ++i) z(i, j) = cz[at(i, j)];
+                    f.set(name, std::move(z));
+                } else {
+                    IntArray a;
+                    a.rows = rows;
+                    a.cols = cols;
+                    a.data.resize(iv.size());
+                    for (Eigen::Index j = 0; j < cols; ++j)
+                        for (Eigen::Index i = 0; i < rows; ++i) a.data[static_cast<std::size_t>(i + j * rows)] = iv[at(i, j)];
+                    f.set(name, std::move(a));
+                }
             } else if (cls == "sparse" || cls == "sparse-complex") {
                 if (h.size() != 5 || h[3] != "nnz") fail("expected 'NAME sparse RxC nnz N'");
                 long long nnz = integer(h[4], 0, kMax);
+                // Compressed columns store a start per column, whatever nnz is: refuse a column
+                // count whose pointers alone would take more than 64 MiB (a 1-line header
+                // could otherwise allocate 8 GiB); the paper-size 3-D model has 136,620.
+                constexpr long long kMaxSparseCols = 1LL << 24;
+                if (cols > kMaxSparseCols)
+                    fail(name + ": sparse matrix with " + std::to_string(cols) + " columns (at most " +
+                         std::to_string(kMaxSparseCols) + " are read)");
                 std::vector<Eigen::Triplet<double>> tr;
                 std::vector<Eigen::Triplet<cdouble>> tz;
                 long long prev_i = -1, prev_j = -1;

@@ -605,7 +605,18 @@ void read_header(ByteSource& src) {
     }
     if (h[126] == 'M' && h[127] == 'I')
         src.fail(126, "big-endian MAT-file (endian indicator 'MI'); only little-endian files are read");
-    if (!(h[126] == 'I' && h[127] == 'M')) throw DataError(src.name() + ": " + describe_start(h, got));
+    if (!(h[126] == 'I' && h[127] == 'M')) {
+        // A MAT-file's header text with a damaged indicator is not "text": say which bytes.
+        if (mat_text) {
+            auto shown = [](unsigned char c) {
+                static const char* hex = "0123456789abcdef";
+                return (c >= 0x20 && c < 0x7F) ? std::string(1, static_cast<char>(c))
+                                              : std::string("\\x") + hex[c >> 4] + hex[c & 15];
+            };
+            src.fail(126, "bad endian indicator '" + shown(h[126]) + shown(h[127]) + "' (expected 'IM')");
+        }
+        throw DataError(src.name() + ": " + describe_start(h, got));
+    }
     std::uint16_t version = load<std::uint16_t>(h + 124);
     if (version == 0x0200)
         src.fail(124, "MAT-file version 7.3 (HDF5) is not supported; save with -v7 or -v6");
@@ -882,7 +893,11 @@ bool MatFile::has(const std::string& name) const {
 const Value& MatFile::get(const std::string& name) const {
     for (auto& var : vars_)
         if (var.name == name) return var.value;
-    throw DataError("missing variable '" + name + "'");
+    if (source_.empty()) throw DataError("missing variable '" + name + "'");
+    // Said against the source: a stream cut between variables reads as a shorter file.
+    throw DataError(source_ + ": missing variable '" + name + "' (the input ends after " + std::to_string(bytes_) +
+                    " bytes" + (vars_.empty() ? std::string() : ", at variable '" + vars_.back().name + "'") +
+                    ": truncated?)");
 }
 
 const Eigen::MatrixXd& MatFile::dense(const std::string& name) const {
@@ -953,6 +968,7 @@ MatFile read_mat(std::istream& in, const std::string& source) {
     MatFile file;
     while (read_element(src, file, false)) {
     }
+    file.set_origin(source, src.offset());
     return file;
 }
 

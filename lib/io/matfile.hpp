@@ -67,8 +67,17 @@ public:
 
     const std::vector<Variable>& variables() const { return vars_; }
 
+    // Where read_mat read the file from and how many bytes it held; empty / 0 for a file
+    // built in memory. A stream cut between two variables is still a valid MAT-file, only a
+    // shorter one: a missing variable is then reported against its source and end.
+    void set_origin(std::string source, std::uint64_t bytes) { source_ = std::move(source), bytes_ = bytes; }
+    const std::string& source() const { return source_; }
+    std::uint64_t bytes_read() const { return bytes_; }
+
 private:
     std::vector<Variable> vars_;
+    std::string source_;
+    std::uint64_t bytes_ = 0;
 };
 
 // Writes a complete MAT v5 file. Variable names must be valid MATLAB identifiers

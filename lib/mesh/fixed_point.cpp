@@ -22,6 +22,7 @@ struct ElementMap {
     using Vec = Eigen::Matrix<double, D, 1>;
     using Mat = Eigen::Matrix<double, D, D>;
     std::vector<Vec> x;  // node positions
+    bool wedge = false;  // natural domain: triangle xi, eta >= 0, xi + eta <= 1, times |zeta| <= 1
     // Fills N (size n) and dN (n x D) at xi.
     std::function<void(const Vec&, std::vector<double>&, std::vector<Vec>&)> shape;
 
@@ -43,6 +44,7 @@ template <int D>
 Eigen::Matrix<double, D, 1> inverse_map(const ElementMap<D>& e, const Eigen::Matrix<double, D, 1>& p) {
     using Vec = Eigen::Matrix<double, D, 1>;
     Vec xi = Vec::Zero(), pos;
+    if (e.wedge) xi(0) = xi(1) = 1.0 / 3.0;
     Eigen::Matrix<double, D, D> J;
     std::vector<double> N;
     for (int it = 0; it < 40; ++it) {
@@ -56,6 +58,31 @@ Eigen::Matrix<double, D, 1> inverse_map(const ElementMap<D>& e, const Eigen::Mat
     return xi;
 }
 
+// Is xi in the element's natural domain (to kInsideTol)?
+template <int D>
+bool natural_inside(const Eigen::Matrix<double, D, 1>& xi, bool wedge) {
+    if (!wedge) return xi.cwiseAbs().maxCoeff() <= 1.0 + kInsideTol;
+    return xi(0) >= -kInsideTol && xi(1) >= -kInsideTol && xi(0) + xi(1) <= 1.0 + kInsideTol &&
+           std::abs(xi(D - 1)) <= 1.0 + kInsideTol;
+}
+
+// The nearest point of the natural domain (in natural coordinates: the off-mesh point is
+// only taken near its element, as for the hexahedra's box).
+template <int D>
+Eigen::Matrix<double, D, 1> natural_clamp(Eigen::Matrix<double, D, 1> xi, bool wedge) {
+    if (!wedge) return xi.cwiseMax(-1.0).cwiseMin(1.0);
+    xi(D - 1) = std::clamp(xi(D - 1), -1.0, 1.0);
+    double a = xi(0), b = xi(1);
+    if (a + b > 1) {  // onto the hypotenuse, then its ends
+        const double d = 0.5 * (a + b - 1);
+        a -= d, b -= d;
+    }
+    a = std::clamp(a, 0.0, 1.0), b = std::clamp(b, 0.0, 1.0);
+    if (a + b > 1) (a > b ? a = 1 - b : b = 1 - a);
+    xi(0) = a, xi(1) = b;
+    return xi;
+}
+
 template <int D>
 struct Located {
     int element = -1;
@@ -64,11 +91,12 @@ struct Located {
     double offset = std::numeric_limits<double>::infinity();
 };
 
-// The shared search: `map(e)` gives element e's map, `elements` its node lists.
-template <int D, class MapOf>
+// The shared search: `map(e)` gives element e's map, `elements` its node lists (the
+// first nodes(e) of row e, the first corners(e) its corners).
+template <int D, class MapOf, class Nodes, class Corners>
 FixedPoint locate(const Eigen::Matrix<int, Eigen::Dynamic, Eigen::Dynamic>& elements,
                   const std::vector<Eigen::Matrix<double, D, 1>>& node_pos, const Eigen::Matrix<double, D, 1>& p,
-                  int corners, const MapOf& map, FixedPoint out, const std::string& what) {
+                  const Nodes& nodes, const Corners& corners, const MapOf& map, FixedPoint out, const std::string& what) {
     using Vec = Eigen::Matrix<double, D, 1>;
     const int nn = static_cast<int>(node_pos.size());
     const int ne = static_cast<int>(elements.rows());
@@ -82,11 +110,11 @@ FixedPoint locate(const Eigen::Matrix<int, Eigen::Dynamic, Eigen::Dynamic>& elem
     std::vector<int> around;
     for (int e = 0; e < ne; ++e) {
         bool has = false;
-        for (int k = 0; k < elements.cols(); ++k) has = has || elements(e, k) == out.nearest_node;
+        for (int k = 0; k < nodes(e); ++k) has = has || elements(e, k) == out.nearest_node;
         if (!has) continue;
         around.push_back(e);
-        for (int i = 0; i < corners; ++i)
-            for (int j = i + 1; j < corners; ++j)
+        for (int i = 0, c = corners(e); i < c; ++i)
+            for (int j = i + 1; j < c; ++j)
                 out.element_size = std::max(out.element_size, (node_pos[elements(e, i)] - node_pos[elements(e, j)]).norm());
     }
 
@@ -94,9 +122,9 @@ FixedPoint locate(const Eigen::Matrix<int, Eigen::Dynamic, Eigen::Dynamic>& elem
     auto try_element = [&](int e, bool clamp) {
         ElementMap<D> em = map(e);
         Vec xi = inverse_map(em, p);
-        const bool in = xi.cwiseAbs().maxCoeff() <= 1.0 + kInsideTol;
+        const bool in = natural_inside<D>(xi, em.wedge);
         if (!in && !clamp) return false;
-        if (!in) xi = xi.cwiseMax(-1.0).cwiseMin(1.0);
+        if (!in) xi = natural_clamp<D>(xi, em.wedge);
         Vec pos;
         Eigen::Matrix<double, D, D> J;
         std::vector<double> N;
@@ -110,7 +138,7 @@ FixedPoint locate(const Eigen::Matrix<int, Eigen::Dynamic, Eigen::Dynamic>& elem
     const double slack = 1e-9 * std::max(1.0, p.norm());
     for (int e = 0; e < ne && !best.inside; ++e) {
         Vec lo = node_pos[elements(e, 0)], hi = lo;
-        for (int k = 1; k < elements.cols(); ++k) {
+        for (int k = 1; k < nodes(e); ++k) {
             lo = lo.cwiseMin(node_pos[elements(e, k)]);
             hi = hi.cwiseMax(node_pos[elements(e, k)]);
         }
@@ -144,7 +172,7 @@ FixedPoint locate(const Eigen::Matrix<int, Eigen::Dynamic, Eigen::Dynamic>& elem
     out.offset = best.inside ? 0.0 : best.offset;
     // Weights that are zero to round-off (a node's own point) are dropped, so that a point
     // on a node reads exactly that node.
-    for (int k = 0; k < static_cast<int>(N.size()); ++k) {
+    for (int k = 0; k < static_cast<int>(em.x.size()); ++k) {
         if (std::abs(N[k]) < 1e-12) continue;
         out.nodes.push_back(elements(best.element, k));
         out.weights.push_back(N[k]);
@@ -173,9 +201,10 @@ FixedPoint locate_in_solid(const SolidMesh& m, double z, double r, double theta)
     const Vec p(r * std::cos(theta), r * std::sin(theta), z);
     auto map = [&](int e) {
         ElementMap<3> em;
-        const fe::SolidGeometry g = fe::solid_geometry(m, e);
-        for (int a = 0; a < g.n; ++a) em.x.push_back(Vec(g.x[a], g.y[a], g.z[a]));
-        const SolidType type = m.type;
+        // The element's own nodes (a wedge's row is padded after its 6 or 15).
+        const SolidType type = m.element_type(e);
+        for (int a = 0, n = nodes_per_element(type); a < n; ++a) em.x.push_back(pos[m.elements(e, a)]);
+        em.wedge = is_wedge(type);
         em.shape = [type](const Vec& xi, std::vector<double>& N, std::vector<Vec>& dN) {
             const fe::Shape3D s = fe::shape3d_at(type, xi(0), xi(1), xi(2));
             N.assign(s.N.begin(), s.N.begin() + s.n);
@@ -186,7 +215,9 @@ FixedPoint locate_in_solid(const SolidMesh& m, double z, double r, double theta)
     };
     FixedPoint fp;
     fp.z = z, fp.r = r, fp.theta = theta;
-    return locate<3>(m.elements, pos, p, 8, map, fp, point_name(z, r, theta));
+    auto nodes = [&](int e) { return m.element_node_count(e); };
+    auto corners = [&](int e) { return is_wedge(m.element_type(e)) ? 6 : 8; };
+    return locate<3>(m.elements, pos, p, nodes, corners, map, fp, point_name(z, r, theta));
 }
 
 FixedPoint locate_in_section(const SectionMesh& m, double z, double r, double theta) {
@@ -209,7 +240,10 @@ FixedPoint locate_in_section(const SectionMesh& m, double z, double r, double th
     };
     FixedPoint fp;
     fp.z = z, fp.r = r, fp.theta = theta;
-    return locate<2>(m.elements, pos, Vec(z, r), 4, map, fp, point_name(z, r, theta));
+    const int cols = static_cast<int>(m.elements.cols());
+    auto nodes = [cols](int) { return cols; };
+    auto corners = [](int) { return 4; };
+    return locate<2>(m.elements, pos, Vec(z, r), nodes, corners, map, fp, point_name(z, r, theta));
 }
 
 FixedPoint solid_contact_point(const SolidMesh& m) {

@@ -1,5 +1,7 @@
 #include "mesh/hex_geometry.hpp"
 
+#include "mesh/solid_element_geometry.hpp"
+
 #include <array>
 #include <cmath>
 
@@ -88,25 +90,28 @@ void hex_shape(SolidType type, double xi, double eta, double zeta, Eigen::Vector
 }
 
 double hex_jacobian_det(const SolidMesh& m, int e, double xi, double eta, double zeta) {
+    if (is_wedge(m.element_type(e))) return element_jacobian_det(m, e, xi, eta, zeta);
     Eigen::VectorXd N;
     Eigen::MatrixX3d dN;
-    hex_shape(m.type, xi, eta, zeta, N, dN);
+    hex_shape(m.element_type(e), xi, eta, zeta, N, dN);
     Eigen::Matrix3d J = Eigen::Matrix3d::Zero();  // J(i, j) = d x_i / d xi_j
     for (int a = 0; a < dN.rows(); ++a) J += m.nodes.row(m.elements(e, a)).transpose() * dN.row(a);
     return J.determinant();
 }
 
 double hex_min_jacobian_det(const SolidMesh& m, int e) {
+    if (is_wedge(m.element_type(e))) return element_min_jacobian_det(m, e);
     const auto& P = hex_reference_nodes();
     double lo = INFINITY;
     for (int a = 0; a < 8; ++a) lo = std::min(lo, hex_jacobian_det(m, e, P(a, 0), P(a, 1), P(a, 2)));
-    for_gauss_points(m.type, [&](double x, double y, double z, double) { lo = std::min(lo, hex_jacobian_det(m, e, x, y, z)); });
+    for_gauss_points(m.element_type(e), [&](double x, double y, double z, double) { lo = std::min(lo, hex_jacobian_det(m, e, x, y, z)); });
     return lo;
 }
 
 double hex_volume(const SolidMesh& m, int e) {
+    if (is_wedge(m.element_type(e))) return element_volume(m, e);
     double v = 0;
-    for_gauss_points(m.type, [&](double x, double y, double z, double w) { v += w * hex_jacobian_det(m, e, x, y, z); });
+    for_gauss_points(m.element_type(e), [&](double x, double y, double z, double w) { v += w * hex_jacobian_det(m, e, x, y, z); });
     return v;
 }
 

@@ -5,6 +5,8 @@
 // Reference cube [-1, 1]^3; node order as in solid_mesh.hpp (VTK/Abaqus: corners 0-3 at
 // zeta = -1 counter-clockwise seen from +zeta, 4-7 above them; H20 edge nodes 8-11 on the
 // bottom edges 0-1, 1-2, 2-3, 3-0, 12-15 on the top edges, 16-19 on the vertical edges).
+// The element functions below hand a mesh's wedges to mesh/solid_element_geometry.hpp,
+// which measures every element type the same way; new code should call that directly.
 #pragma once
 #include "mesh/solid_mesh.hpp"
 

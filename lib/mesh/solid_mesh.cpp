@@ -2,7 +2,7 @@
 
 #include "core/errors.hpp"
 #include "io/checked_read.hpp"
-#include "mesh/hex_geometry.hpp"
+#include "mesh/solid_element_geometry.hpp"
 
 #include <cmath>
 
@@ -38,6 +38,46 @@ long positive_int(const io::MatFile& f, const std::string& name) {
     return static_cast<long>(a.data[0]);
 }
 
+// elements with element_nodes: each row holds its element's nodes (8|6 for H8 meshes,
+// 20|15 for H20) 1-based, then zeros. Returned 0-based, -1 after a wedge's nodes.
+Eigen::Matrix<int, Eigen::Dynamic, Eigen::Dynamic> wedge_connectivity(const io::MatFile& f, const std::string& p,
+                                                                     SolidType type, int n,
+                                                                     std::vector<SolidType>& types) {
+    const int npe = nodes_per_element(type);
+    const SolidType wedge = wedge_of(type);
+    const io::IntArray el = f.ints(p + "elements");
+    if (el.cols != npe || el.rows < 1)
+        throw DataError(p + "elements: expected E x " + std::to_string(npe) + " for " + to_string(type) + ", got " +
+                        std::to_string(el.rows) + "x" + std::to_string(el.cols));
+    const io::IntArray cnt = f.ints(p + "element_nodes");
+    if (static_cast<Eigen::Index>(cnt.data.size()) != el.rows || (cnt.cols != 1 && cnt.rows != 1))
+        throw DataError(p + "element_nodes: expected " + std::to_string(el.rows) + " x 1 (one count per element), got " +
+                        std::to_string(cnt.rows) + "x" + std::to_string(cnt.cols));
+    Eigen::Matrix<int, Eigen::Dynamic, Eigen::Dynamic> out(el.rows, el.cols);
+    types.resize(static_cast<size_t>(el.rows));
+    for (Eigen::Index i = 0; i < el.rows; ++i) {
+        const auto c = cnt.data[static_cast<size_t>(i)];
+        if (c != npe && c != nodes_per_element(wedge))
+            throw DataError(p + "element_nodes(" + std::to_string(i + 1) + ") = " + std::to_string(c) + ": expected " +
+                            std::to_string(npe) + " (" + to_string(type) + ") or " +
+                            std::to_string(nodes_per_element(wedge)) + " (" + to_string(wedge) + ")");
+        types[static_cast<size_t>(i)] = c == npe ? type : wedge;
+        for (Eigen::Index j = 0; j < el.cols; ++j) {
+            const auto v = el(i, j);
+            const std::string at = p + "elements(" + std::to_string(i + 1) + "," + std::to_string(j + 1) + ") = " + std::to_string(v);
+            if (j < c) {
+                if (v < 1 || v > n) throw DataError(at + " is not a node number (1.." + std::to_string(n) + ")");
+                out(i, j) = static_cast<int>(v - 1);
+            } else {
+                if (v != 0)
+                    throw DataError(at + ": a " + std::to_string(c) + "-node element's row ends in zeros");
+                out(i, j) = -1;
+            }
+        }
+    }
+    return out;
+}
+
 }  // namespace
 
 const char* to_string(SolidType t) {
@@ -60,6 +100,13 @@ void put_solid_mesh(io::MatFile& file, const SolidMesh& m, const std::string& pr
         for (Eigen::Index i = 0; i < el.rows; ++i) el.data[static_cast<size_t>(i + j * el.rows)] = m.elements(i, j) + 1;
     file.set(prefix + "elements", std::move(el));
     file.set(prefix + "element_type", std::string(to_string(m.type)));
+    // Only for meshes that have them, so that meshes of hexahedra keep their bytes.
+    if (m.has_wedges()) {
+        std::vector<std::int64_t> count(static_cast<size_t>(m.num_elements()));
+        for (int e = 0; e < m.num_elements(); ++e) count[static_cast<size_t>(e)] = m.element_node_count(e);
+        file.set(prefix + "element_nodes", io::IntArray::column(std::move(count)));
+    }
+    if (m.axis_nodes > 0) file.set(prefix + "axis_nodes", io::IntArray::column({m.axis_nodes}));
     file.set(prefix + "sectors", io::IntArray::column({m.sectors}));
     file.set(prefix + "station_nodes", io::IntArray::column({m.section_nodes}));
     file.set(prefix + "node_section", one_based(m.node_section));
@@ -90,23 +137,42 @@ SolidMesh get_solid_mesh(const io::MatFile& f, const std::string& p) {
     m.nodes = nodes;
     const int n = m.num_nodes(), npe = nodes_per_element(m.type);
 
-    m.elements = io::connectivity(f, p + "elements", npe, n, type);
-    for (int e = 0; e < m.num_elements(); ++e)
-        if (!(hex_jacobian_det(m, e, 0.0, 0.0, 0.0) > 0))
-            throw DataError(p + "elements: element " + std::to_string(e + 1) +
-                            " is inverted or degenerate (Jacobian <= 0 at its centre)");
+    if (!f.has(p + "element_nodes")) {
+        m.elements = io::connectivity(f, p + "elements", npe, n, type);
+    } else {
+        m.elements = wedge_connectivity(f, p, m.type, n, m.element_types);
+        if (!m.has_wedges()) m.element_types.clear();  // an all-hexahedra element_nodes says nothing more
+    }
+    for (int e = 0; e < m.num_elements(); ++e) {
+        const auto c = element_centre(m.element_type(e));
+        if (!(element_jacobian_det(m, e, c[0], c[1], c[2]) > 0))
+            throw DataError(p + "elements: element " + std::to_string(e + 1) + " is inverted or degenerate (" +
+                            to_string(m.element_type(e)) + ", Jacobian <= 0 at its centre)");
+    }
+
+    if (f.has(p + "axis_nodes")) {
+        const long na = positive_int(f, p + "axis_nodes");
+        if (na < 0 || na >= n)
+            throw DataError(p + "axis_nodes: " + std::to_string(na) + " for " + std::to_string(n) + " nodes");
+        m.axis_nodes = static_cast<int>(na);
+        for (int a = n - m.axis_nodes; a < n; ++a)
+            if (m.nodes(a, 0) != 0.0 || m.nodes(a, 1) != 0.0)
+                throw DataError(p + "axis_nodes: node " + std::to_string(a + 1) + " is one of the last " +
+                                std::to_string(na) + " (on the axis) but has x = " + std::to_string(m.nodes(a, 0)) +
+                                ", y = " + std::to_string(m.nodes(a, 1)) + " m");
+    }
 
     m.section = get_section_mesh(f, p + "section_");
     const long sectors = positive_int(f, p + "sectors");
     if (sectors < 3) throw DataError(p + "sectors: " + std::to_string(sectors) + " (at least 3)");
     m.sectors = static_cast<int>(sectors);
     const long sn = positive_int(f, p + "station_nodes");
-    if (sn != m.section.num_nodes())
-        throw DataError(p + "station_nodes: " + std::to_string(sn) + ", but the section mesh has " +
-                        std::to_string(m.section.num_nodes()) + " nodes");
+    if (sn + m.axis_nodes != m.section.num_nodes())
+        throw DataError(p + "station_nodes: " + std::to_string(sn) + (m.axis_nodes ? " (+ " + std::to_string(m.axis_nodes) + " on the axis)" : std::string()) +
+                        ", but the section mesh has " + std::to_string(m.section.num_nodes()) + " nodes");
     m.section_nodes = static_cast<int>(sn);
 
-    m.node_section = index_vector(f, p + "node_section", m.section_nodes, "a section node number");
+    m.node_section = index_vector(f, p + "node_section", m.section.num_nodes(), "a section node number");
     if (static_cast<int>(m.node_section.size()) != n)
         throw DataError(p + "node_section: " + std::to_string(m.node_section.size()) + " entries for " + std::to_string(n) + " nodes");
     const Eigen::MatrixXd& theta = f.dense(p + "node_theta");

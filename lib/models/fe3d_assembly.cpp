@@ -33,16 +33,16 @@ struct NodePattern {
 NodePattern make_pattern(const mesh::SolidMesh& m) {
     NodePattern p;
     p.n = m.num_nodes();
-    const int ne = m.num_elements(), npe = static_cast<int>(m.elements.cols());
+    const int ne = m.num_elements();
     p.elem_outer.assign(static_cast<size_t>(p.n) + 1, 0);
     for (int e = 0; e < ne; ++e)
-        for (int a = 0; a < npe; ++a) ++p.elem_outer[static_cast<size_t>(m.elements(e, a)) + 1];
+        for (int a = 0; a < m.element_node_count(e); ++a) ++p.elem_outer[static_cast<size_t>(m.elements(e, a)) + 1];
     for (int i = 0; i < p.n; ++i) p.elem_outer[i + 1] += p.elem_outer[i];
     p.elem_list.resize(static_cast<size_t>(p.elem_outer.back()));
     {
         std::vector<int> fill(p.elem_outer.begin(), p.elem_outer.end() - 1);
         for (int e = 0; e < ne; ++e)  // ascending e, so each node's list is sorted
-            for (int a = 0; a < npe; ++a) p.elem_list[static_cast<size_t>(fill[m.elements(e, a)]++)] = e;
+            for (int a = 0; a < m.element_node_count(e); ++a) p.elem_list[static_cast<size_t>(fill[m.elements(e, a)]++)] = e;
     }
     p.outer.assign(static_cast<size_t>(p.n) + 1, 0);
     std::vector<int> rows;
@@ -50,7 +50,7 @@ NodePattern make_pattern(const mesh::SolidMesh& m) {
         rows.clear();
         for (int k = p.elem_outer[b]; k < p.elem_outer[b + 1]; ++k) {
             const int e = p.elem_list[static_cast<size_t>(k)];
-            for (int a = 0; a < npe; ++a) rows.push_back(m.elements(e, a));
+            for (int a = 0; a < m.element_node_count(e); ++a) rows.push_back(m.elements(e, a));
         }
         std::sort(rows.begin(), rows.end());
         rows.erase(std::unique(rows.begin(), rows.end()), rows.end());
@@ -137,15 +137,33 @@ void expand_blocks(const NodePattern& p, const Values& v, io::SparseReal& A) {
 
 void check_fe3d_mesh(const mesh::SolidMesh& m) {
     if (m.num_elements() == 0 || m.num_nodes() == 0) throw DataError("solid mesh has no elements");
+    if (m.type != mesh::SolidType::H8 && m.type != mesh::SolidType::H20)
+        throw DataError(std::string("solid mesh of type ") + mesh::to_string(m.type) + ": expected H8 or H20");
     if (m.elements.cols() != mesh::nodes_per_element(m.type))
         throw DataError("solid mesh: " + std::to_string(m.elements.cols()) + " nodes per element for type " +
                         mesh::to_string(m.type));
-    for (int e = 0; e < m.num_elements(); ++e)
-        for (int a = 0; a < m.elements.cols(); ++a)
-            if (m.elements(e, a) < 0 || m.elements(e, a) >= m.num_nodes())
-                throw DataError("solid element " + std::to_string(e + 1) + " refers to node " +
-                                std::to_string(m.elements(e, a) + 1) + ", out of 1.." +
-                                std::to_string(m.num_nodes()));
+    if (!m.element_types.empty() && static_cast<int>(m.element_types.size()) != m.num_elements())
+        throw DataError("solid mesh: " + std::to_string(m.element_types.size()) + " element types for " +
+                        std::to_string(m.num_elements()) + " elements");
+    for (int e = 0; e < m.num_elements(); ++e) {
+        const mesh::SolidType t = m.element_type(e);
+        if (t != m.type && t != mesh::wedge_of(m.type))
+            throw DataError("solid element " + std::to_string(e + 1) + " is a " + mesh::to_string(t) + " in a " +
+                            mesh::to_string(m.type) + " mesh");
+        const int n = m.element_node_count(e);
+        for (int a = 0; a < m.elements.cols(); ++a) {
+            const int v = m.elements(e, a);
+            if (a >= n) {
+                if (v != -1)
+                    throw DataError("solid element " + std::to_string(e + 1) + " (" + mesh::to_string(t) +
+                                    ") has a node in column " + std::to_string(a + 1) + " past its " +
+                                    std::to_string(n));
+            } else if (v < 0 || v >= m.num_nodes()) {
+                throw DataError("solid element " + std::to_string(e + 1) + " refers to node " + std::to_string(v + 1) +
+                                ", out of 1.." + std::to_string(m.num_nodes()));
+            }
+        }
+    }
     if (!m.nodes.allFinite()) throw DataError("solid mesh has a non-finite node coordinate");
 }
 
@@ -157,7 +175,7 @@ Fe3dMatrices assemble_fe3d(const mesh::SolidMesh& mesh, const Material& material
     out.mesh = mesh;
     out.material = material;
     out.stiffening = stiffening;
-    const int nn = mesh.num_nodes(), npe = static_cast<int>(mesh.elements.cols());
+    const int nn = mesh.num_nodes();
     const Eigen::Index nd = 3 * static_cast<Eigen::Index>(nn);
     const NodePattern pat = make_pattern(mesh);
     const size_t nz = pat.nnz();
@@ -178,6 +196,7 @@ Fe3dMatrices assemble_fe3d(const mesh::SolidMesh& mesh, const Material& material
             const fe::SolidGeometry g = fe::solid_geometry(mesh, e);
             const fe::SolidKernels k = fe::solid_kernels(g, material.rho, e);
             const fe::SolidDofMatrix K = fe::solid_stiffness(g, material, e);
+            const int npe = g.n;
             for (int b = 0; b < npe; ++b) {
                 const int nb = mesh.elements(e, b);
                 if (nb < b0 || nb >= b1) continue;
@@ -232,6 +251,7 @@ Fe3dMatrices assemble_fe3d(const mesh::SolidMesh& mesh, const Material& material
             const fe::GaussStresses sigma =
                 fe::solid_stress_at_gauss_points(g, material, solid_element_dofs(mesh, e, out.u1), e);
             const fe::SolidNodeMatrix kg = fe::solid_geometric_kernel(g, sigma, e);
+            const int npe = g.n;
             for (int b = 0; b < npe; ++b) {
                 const int nb = mesh.elements(e, b);
                 if (nb < b0 || nb >= b1) continue;

@@ -5,8 +5,9 @@
 
 namespace ew::models {
 
-// DataError unless the mesh can be assembled: elements present, connectivity of the
-// element type and in range, finite coordinates.
+// DataError unless the mesh can be assembled: elements present, each a hexahedron of the
+// mesh's order or its wedge, connectivity in range (-1 after a wedge's nodes), finite
+// coordinates.
 void check_fe3d_mesh(const mesh::SolidMesh& mesh);
 
 // Builds M, K, G, B1, B2, c, then u1 (K u1 = c, rigid motions removed), Kg and Ks for

@@ -152,7 +152,7 @@ ModalBasis get_modal_basis(const io::MatFile& f, const std::string& source) {
         const std::string where = " (mode " + std::to_string(i + 1) + ") on " + source;
         if (!std::isfinite(freq(i)) || freq(i) < 0) throw DataError("freq_hz: invalid" + where);
         if (i > 0 && freq(i) < freq(i - 1)) throw DataError("freq_hz: not ascending" + where);
-        if (fam[i] < 0 || fam[i] > 3) throw DataError("family: unknown code" + where);
+        if (!analysis::is_family_code(fam[i])) throw DataError("family: unknown code" + where);
         if (pair[i] < 0 || pair[i] > k || pair[i] == i + 1) throw DataError("pair: out of range" + where);
         ModalBasisMode& m = b.modes[i];
         m.number = static_cast<int>(i + 1);

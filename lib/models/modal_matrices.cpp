@@ -51,6 +51,7 @@ void put_basis_labels(io::MatFile& file, const std::vector<ModalBasisMode>& mode
         r.freq_hz = b.freq_hz;
         r.label.nc = b.nc;
         r.label.family = b.family;
+        r.label.wheels = b.wheels;
         r.multiplicity = b.multiplicity;
         rows.push_back(r);
         purity(static_cast<Eigen::Index>(i), 0) = b.h_fraction;
@@ -127,6 +128,7 @@ ModalMatrices get_modal_matrices(const io::MatFile& file) {
                fam = column(file, "family", k), mult = column(file, "multiplicity", k), pair = column(file, "pair", k),
                quad = column(file, "quadrature", k), sense = column(file, "sense", k),
                shape = column(file, "shape_family", k);
+    const auto wheels = file.has("wheels") ? column(file, "wheels", k) : decltype(shape){};
     const Eigen::MatrixXd& freq = file.dense("freq_hz");
     const Eigen::MatrixXd& purity = file.dense("h_fraction");
     if (freq.size() != k || purity.size() != k)
@@ -136,7 +138,7 @@ ModalMatrices get_modal_matrices(const io::MatFile& file) {
         ModalBasisMode& b = m.modes[i];
         const std::string where = " (basis mode " + std::to_string(i + 1) + ") in the modal-matrices file";
         if (!std::isfinite(freq(i)) || freq(i) < 0 || !std::isfinite(purity(i))) throw DataError("freq_hz, h_fraction: invalid" + where);
-        if (fam[i] < 0 || fam[i] > 3) throw DataError("family: unknown code " + std::to_string(fam[i]) + where);
+        if (!analysis::is_family_code(fam[i])) throw DataError("family: unknown code " + std::to_string(fam[i]) + where);
         if (pair[i] < 0 || pair[i] > k || pair[i] == i + 1) throw DataError("pair: out of range" + where);
         if (number[i] < 1) throw DataError("basis_modes: mode numbers are 1-based" + where);
         b.number = static_cast<int>(number[i]);
@@ -151,8 +153,12 @@ ModalMatrices get_modal_matrices(const io::MatFile& file) {
             throw DataError("quadrature, sense: invalid" + where);
         b.quadrature = static_cast<int>(quad[i]) - 1;
         b.sense = static_cast<int>(sense[i]);
-        if (shape[i] < 1 || shape[i] > 3) throw DataError("shape_family: not an elastic family code" + where);
+        if (shape[i] < 1 || !analysis::is_family_code(shape[i])) throw DataError("shape_family: not an elastic family code" + where);
         b.shape_family = static_cast<analysis::Family>(shape[i]);
+        if (!wheels.empty()) {
+            if (wheels[i] < 0 || wheels[i] > static_cast<int>(analysis::Wheels::Mixed)) throw DataError("wheels: unknown code" + where);
+            b.wheels = static_cast<analysis::Wheels>(wheels[i]);
+        }
     }
     for (Eigen::Index i = 0; i < k; ++i) {
         const ModalBasisMode& b = m.modes[i];

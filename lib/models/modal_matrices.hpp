@@ -49,6 +49,9 @@ struct ModalBasisMode {
     // translations radial, turning about the axis circumferential), which names a root that
     // the rotation gives a frequency to (the tilts' gyroscopic whirl) as Models 1 and 3 do.
     analysis::Family shape_family = analysis::Family::Axial;
+    // A wheelset's basis mode: its wheels' mirror parity (None for a single wheel); written
+    // as the column `wheels` only when some mode has one.
+    analysis::Wheels wheels = analysis::Wheels::None;
 };
 
 struct ModalMatrices {

@@ -128,31 +128,36 @@ Eigen::VectorXd solve_fixed(const io::SparseReal& K, const Eigen::VectorXd& c, c
 // The cyclic path (see the header). Returns an empty vector if the mesh is not exactly
 // cyclic, so that the caller falls back to the general path.
 Eigen::VectorXd solve_cyclic(const io::SparseReal& K, const Eigen::VectorXd& c, const mesh::SolidMesh& mesh) {
-    const int nn = mesh.num_nodes(), N = mesh.sectors;
-    if (N < 3 || nn % N != 0) return {};
-    const int ring = nn / N;
+    // Nodes on the axis (the last axis_nodes, shared by every sector) are turned into
+    // themselves: a cyclic field has u_x = u_y = 0 there, so they keep u_z only.
+    const int nn = mesh.num_nodes(), N = mesh.sectors, n_axis = mesh.axis_nodes, nc = nn - n_axis;
+    if (N < 3 || n_axis < 0 || nc <= 0 || nc % N != 0) return {};
+    const int ring = nc / N;
     const Eigen::MatrixX3d& X = mesh.nodes;
     const double scale = X.cwiseAbs().maxCoeff();
+    for (int a = nc; a < nn; ++a)
+        if (X(a, 0) != 0.0 || X(a, 1) != 0.0) return {};
     std::vector<double> cs(static_cast<size_t>(N)), sn(static_cast<size_t>(N));
     for (int k = 0; k < N; ++k) {
         const double t = 2.0 * std::numbers::pi * k / N;
         cs[static_cast<size_t>(k)] = std::cos(t);
         sn[static_cast<size_t>(k)] = std::sin(t);
     }
-    for (int a = 0; a < nn; ++a) {
+    for (int a = 0; a < nc; ++a) {
         const int k = a / ring, i = a % ring;
         const double cx = cs[static_cast<size_t>(k)], sx = sn[static_cast<size_t>(k)];
         const double ex = cx * X(i, 0) - sx * X(i, 1) - X(a, 0), ey = sx * X(i, 0) + cx * X(i, 1) - X(a, 1),
                      ez = X(i, 2) - X(a, 2);
         if (std::abs(ex) + std::abs(ey) + std::abs(ez) > 1e-12 * scale) return {};
     }
-    // T: full DOF 3a + p = sum_q R_k(p, q) v(3i + q).
-    const int nr = 3 * ring;
+    // T: full DOF 3a + p = sum_q R_k(p, q) v(3i + q); axis node j: u_z = v(3 ring + j).
+    const int nr = 3 * ring + n_axis;
     io::SparseReal T(3 * static_cast<Eigen::Index>(nn), nr);
     {
         std::vector<Eigen::Triplet<double>> t;
         t.reserve(static_cast<size_t>(9) * nn);
-        for (int a = 0; a < nn; ++a) {
+        for (int j = 0; j < n_axis; ++j) t.emplace_back(3 * (nc + j) + 2, 3 * ring + j, 1.0);
+        for (int a = 0; a < nc; ++a) {
             const int k = a / ring, i = a % ring;
             const double cx = cs[static_cast<size_t>(k)], sx = sn[static_cast<size_t>(k)];
             const double Rk[3][3] = {{cx, -sx, 0}, {sx, cx, 0}, {0, 0, 1}};
@@ -240,7 +245,7 @@ Eigen::VectorXd solve_centrifugal_3d(const io::SparseReal& K, const Eigen::Vecto
 }
 
 fe::SolidDofVector solid_element_dofs(const mesh::SolidMesh& mesh, int e, const Eigen::VectorXd& u) {
-    const int n = mesh::nodes_per_element(mesh.type);
+    const int n = mesh.element_node_count(e);
     fe::SolidDofVector v(3 * n);
     for (int a = 0; a < n; ++a)
         for (int k = 0; k < 3; ++k) v(3 * a + k) = u(3 * mesh.elements(e, a) + k);

@@ -26,7 +26,8 @@ Eigen::MatrixXd rigid_motions(const Eigen::MatrixX3d& nodes);
 // has a cyclic solution: u = T v, T mapping one sector's DOFs to all sectors with the
 // rotations R(2 pi k / N). Then T^T K T v = T^T c is the same discrete equation (its
 // residual is cyclic and T^T of a cyclic vector vanishes only if it does) on one sector's
-// DOFs: fast and small. Otherwise (perturbed meshes) the full K is factorised (CHOLMOD,
+// DOFs: fast and small. Nodes on the axis (shared by all sectors) are their own images,
+// so a cyclic field keeps only their u_z. Otherwise (perturbed meshes) the full K is factorised (CHOLMOD,
 // supernodal) with six DOFs on extreme nodes fixed, chosen so that they remove exactly
 // the rigid motions (also when `allow_cyclic` is false, for tests). Either way the
 // full residual is checked.

@@ -87,7 +87,7 @@ Harmonic build_harmonic(const models::AxiMatrices& m, int h, double Omega, doubl
         for (Eigen::Index j = 0; j < s.w2.size(); ++j) {
             const double f = units::rad_to_hz(std::sqrt(std::max(0.0, s.w2(j))));
             const Eigen::VectorXd x = ax.trivial ? Eigen::VectorXd(psi.X.col(j)) : Eigen::VectorXd(ax.T * psi.X.col(j));
-            const analysis::ModeLabel lab = analysis::label_axi_mode(m.mesh, m.M, x, f, analysis::kRigidHz);
+            const analysis::ModeLabel lab = analysis::label_axi_mode(m.mesh, m.M, x, f, analysis::kRigidHz, h);
             s.eta(j) = lab.family == analysis::Family::Rigid ? 0.0 : damping.modal_eta(h, lab.family);
         }
     if (keep_sparse) {

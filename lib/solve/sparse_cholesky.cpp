@@ -1,15 +1,33 @@
 #include "solve/sparse_cholesky.hpp"
 
 #include "core/errors.hpp"
+#include "core/memory_budget.hpp"
 #include "solve/blas_guard.hpp"
 
 #include <Eigen/CholmodSupport>
 
 namespace ew::solve {
+namespace {
+
+// Eigen keeps CHOLMOD's factor object protected; its symbolic part is what says, before
+// the numeric factorisation allocates it, how large the factor will be.
+class SupernodalLLT : public Eigen::CholmodSupernodalLLT<io::SparseReal, Eigen::Lower> {
+public:
+    // Bytes of the supernodal factor (values L->xsize, row indices L->ssize) after analysis.
+    double factor_bytes() const {
+        const cholmod_factor* L = m_cholmodFactor;
+        if (!L) return 0;
+        if (L->is_super) return 8.0 * static_cast<double>(L->xsize) + 4.0 * static_cast<double>(L->ssize);
+        return 12.0 * const_cast<SupernodalLLT*>(this)->cholmod().lnz;
+    }
+};
+
+}  // namespace
 
 struct SparseCholesky::Impl {
-    Eigen::CholmodSupernodalLLT<io::SparseReal, Eigen::Lower> llt;
+    SupernodalLLT llt;
     Eigen::Index n = -1, nnz = -1;
+    double factor_bytes = 0;
 };
 
 SparseCholesky::SparseCholesky() : impl_(std::make_unique<Impl>()) {}
@@ -22,6 +40,10 @@ void SparseCholesky::factorize(const io::SparseReal& A) {
         impl_->llt.analyzePattern(A);
         impl_->n = A.rows();
         impl_->nnz = A.nonZeros();
+        impl_->factor_bytes = impl_->llt.factor_bytes();
+        process_memory_budget().require(
+            impl_->factor_bytes, "CHOLMOD factor of a " + std::to_string(A.rows()) + "-DOF matrix",
+            "use a coarser mesh (--size, --sectors) or a machine with more memory");
     }
     impl_->llt.factorize(A);
     if (impl_->llt.info() != Eigen::Success)
@@ -40,5 +62,7 @@ void SparseCholesky::solve_in_place(Eigen::Ref<Eigen::MatrixXd> B) const {
 }
 
 Eigen::Index SparseCholesky::rows() const { return impl_->n; }
+
+double SparseCholesky::factor_bytes() const { return impl_->factor_bytes; }
 
 }  // namespace ew::solve

@@ -24,6 +24,9 @@ public:
     Eigen::VectorXd solve(const Eigen::VectorXd& b) const;
     void solve_in_place(Eigen::Ref<Eigen::MatrixXd> B) const;  // each column
     Eigen::Index rows() const;
+    // Size of the factor [bytes], from the symbolic analysis. factorize() checks it against
+    // the process's memory budget (core/memory_budget.hpp) before the numeric factorisation.
+    double factor_bytes() const;
 
 private:
     struct Impl;

@@ -1,7 +1,7 @@
 #include "solve/sparse_inertia.hpp"
 
 #include "core/errors.hpp"
-#include "core/memory.hpp"
+#include "core/memory_budget.hpp"
 #include "solve/blas_guard.hpp"
 
 #include <algorithm>
@@ -102,12 +102,9 @@ int SparseInertia::negatives(const io::SparseReal& A) {
     if (changed) {
         // Analysis first: its memory estimate decides whether the factorisation can run.
         impl_->run(1);
-        const double need = 1e6 * infog(impl_->id, 17);
-        const double have = static_cast<double>(available_memory_bytes());
-        if (have > 0 && need > have)
-            throw NumericalError("the LDL^T of a " + std::to_string(A.rows()) + "-DOF matrix needs about " +
-                                 format_bytes(need) + " but " + format_bytes(have) +
-                                 " are available: use a coarser mesh or a machine with more memory");
+        process_memory_budget().require(
+            1e6 * infog(impl_->id, 17), "MUMPS LDL^T of a " + std::to_string(A.rows()) + "-DOF matrix",
+            "use a coarser mesh (--size, --sectors) or a machine with more memory");
     }
     impl_->run(2);
     impl_->analysed = true;

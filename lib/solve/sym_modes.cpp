@@ -1,6 +1,7 @@
 #include "solve/sym_modes.hpp"
 
 #include "core/errors.hpp"
+#include "core/memory_budget.hpp"
 #include "solve/canonical_basis.hpp"
 #include "solve/sparse_cholesky.hpp"
 #include "solve/sparse_inertia.hpp"
@@ -137,8 +138,17 @@ SymModes lowest_modes_counted(const io::SparseReal& K, const io::SparseReal& M, 
     // factorisation fails at random).
     out.sturm_count = known >= 0 ? known : negatives_below(K, M, lambda_max, large);
     out.lambda_max = lambda_max;
-    op.set_shift(sigma);
     const int want = out.sturm_count;
+    // What Lanczos keeps beside the factor: its basis (ncv vectors, at the first attempt)
+    // and the eigenvectors (Spectra's Ritz vectors, their copy and the result), so that the
+    // factor's memory check below counts them.
+    const double nd = static_cast<double>(n), nwant = std::max(1, want);
+    const double ncv0 = std::min(nd, std::max(2 * nwant + 1, nwant + 20));
+    MemoryBudget::Hold lanczos = process_memory_budget().hold(8 * nd * ncv0, "Lanczos basis");
+    MemoryBudget::Hold vectors = process_memory_budget().hold(3 * 8 * nd * nwant, "eigenvectors");
+    MemoryBudget::Hold shifted = process_memory_budget().hold(12.0 * static_cast<double>(K.nonZeros()), "K - sigma M");
+    process_memory_budget().require({}, "ask for fewer modes (a lower --fmax or --count) or use a coarser mesh");
+    op.set_shift(sigma);
     if (want == 0) {
         out.lambda.resize(0);
         out.X.resize(n, 0);

@@ -192,6 +192,56 @@ for f in t.gltf b.glb s.stl p.ply o.obj; do
     [ -n "$ntri" ] && [ "$faces" = "$ntri" ] && pass || { fail "assimp info $f: faces '$faces', expected '$ntri'"; grep -v '%$' ai.out | head -5; }
 done
 
+# A section that reaches the axis (a solid disc): wedges at the axis, exported in each
+# format's own wedge order and read back by meshio, with positive volumes adding up to
+# the container's; the surface closes over the axis.
+for order in 1 2; do
+    printf '0 0\n20 0\n20 100\n0 100\n' | profile2mesh --order $order --profile - -o axis$order.mat
+    run_ok "wedge exports, order $order" -- extrude3d --sectors 12 --export w$order.vtu,w$order.msh,w$order.inp,w$order.stl -i axis$order.mat -o axis3d$order.mat
+done
+"$py" - > wedges.out 2>&1 <<'EOF3'
+import numpy as np, scipy.io, meshio
+import meshio._mesh
+meshio._mesh.topological_dimension.setdefault("wedge15", 3)  # meshio 5.0 lacks it
+bad = []
+for order in (1, 2):
+    c = scipy.io.loadmat("axis3d%d.mat" % order)
+    X, E = c["nodes"], c["elements"].astype(np.int64) - 1
+    n = c["element_nodes"].ravel()
+    hk, wk = ("hexahedron", "wedge") if order == 1 else ("hexahedron20", "wedge15")
+    H, W = E[n == E.shape[1]], E[n < E.shape[1]][:, : (6 if order == 1 else 15)]
+    def corner_volume(cells, kind):
+        # Corners split into tetrahedra (a faceted volume: positive for a valid cell).
+        tets = [(0, 1, 2, 6), (0, 2, 3, 6), (0, 3, 7, 6), (0, 7, 4, 6), (0, 4, 5, 6), (0, 5, 1, 6)] if kind.startswith("hex") \
+            else [(0, 1, 2, 3), (1, 2, 3, 4), (2, 3, 4, 5)]
+        p = X[cells]
+        return sum(np.einsum("ij,ij->i", p[:, b] - p[:, a], np.cross(p[:, cc] - p[:, a], p[:, d] - p[:, a])) / 6 for a, b, cc, d in tets)
+    ref = corner_volume(H, hk).sum() + corner_volume(W, wk).sum()
+    if not (len(W) and np.all(c["axis_nodes"].ravel() > 0)): bad.append("order %d: no wedges or no axis nodes" % order)
+    for f, fmt in (("w%d.vtu" % order, "vtu"), ("w%d.msh" % order, "gmsh"), ("w%d.inp" % order, "abaqus")):
+        m = meshio.read(f, file_format=fmt)
+        got = {}  # meshio gives a block per run of one type: joined in file order
+        for b in m.cells:
+            if b.type != "vertex": got[b.type] = np.vstack([got[b.type], b.data]) if b.type in got else b.data
+        if sorted(got) != sorted([hk, wk]): bad.append("%s: cells %s" % (f, sorted(got))); continue
+        # meshio keeps VTK_QUADRATIC_WEDGE in VTK's order (triangles mirrored).
+        w = got[wk][:, [0, 2, 1, 3, 5, 4, 8, 7, 6, 11, 10, 9, 12, 14, 13]] if fmt == "vtu" and order == 2 else got[wk]
+        if not (np.array_equal(got[hk], H) and np.array_equal(w, W)): bad.append(f + ": cells differ from the container's")
+        vw = corner_volume(got[wk], wk) * (-1 if fmt == "vtu" and order == 2 else 1)
+        if vw.min() <= 0 or corner_volume(got[hk], hk).min() <= 0: bad.append(f + ": a cell of non-positive volume")
+    s = meshio.read("w%d.stl" % order)
+    t = np.vstack([b.data for b in s.cells if b.type == "triangle"]); p = s.points
+    v = np.einsum("ij,ij->i", p[t[:, 0]], np.cross(p[t[:, 1]], p[t[:, 2]])).sum() / 6
+    # Plane faces (order 1): the faceted volume itself; order 2: the curved faces bulge out
+    # of their corners' facets, by a few per cent at 12 sectors.
+    if not (abs(v - ref) <= 1e-6 * ref if order == 1 else ref < v < 1.05 * ref):  # STL: single precision
+        bad.append("w%d.stl encloses %.9g m^3, the corner facets %.9g m^3" % (order, v, ref))
+    print("order %d: %d hexahedra, %d wedges, corner facets %.6g m^3, surface %.6g m^3" % (order, len(H), len(W), ref, v))
+for b in bad: print("BAD:", b)
+raise SystemExit(1 if bad else 0)
+EOF3
+[ $? = 0 ] && { pass; cat wedges.out; } || { fail "wedge exports read back:"; head -12 wedges.out; }
+
 # Exports are deterministic too (same names, another directory).
 mkdir again && (cd again && extrude3d --sectors 24 --threads 2 --export $all -i ../sec.mat > /dev/null)
 for f in v.vtu g.msh c.inp s.stl p.ply o.obj t.gltf t.bin b.glb; do same_bytes "$f" "again/$f" "export $f rerun"; done
@@ -235,11 +285,6 @@ expect_exit 1 "^extrude3d: error: cannot write no-such-dir/w.vtu" -- extrude3d -
 no_file out.mat
 no_file ok.vtu
 no_file no-such-dir
-# A section that reaches the axis.
-printf '0 0\n20 0\n20 100\n0 100\n' | profile2mesh --profile - -o axis.mat
-expect_exit 3 "^extrude3d: error: node [0-9]+ of the section is on the axis \(r = 0.*not supported until wheelsets are" -- \
-    extrude3d -i axis.mat -o out.mat
-no_file out.mat
 
 # ---- imperfect wheels (--perturb) ------------------------------------------------------
 # Only the coordinates change: every other variable is the perfect mesh's, the nodes move

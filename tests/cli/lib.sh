@@ -352,3 +352,25 @@ same_table() {
         END { if (FNR != rows) print rows " lines vs " FNR; if (rows < 2) print "only " rows " lines" }' "$a" "$b" 2>&1)
     if [ -n "$out" ]; then fail "$desc:"; echo "$out" | sed 's/^/    /'; else pass; fi
 }
+
+# four_runs DESC EXT CMD...: CMD (without -o) run 4 times (threads 1, 1, 2, 2) with
+# -o out.<n>.EXT; all must succeed and be equal to the first. Leaves out.1.EXT as $DESC.EXT.
+four_runs() {
+    local desc=$1 ext=$2
+    shift 2
+    local n t ok=1
+    rm -f out.*."$ext"
+    for n in 1 2 3 4; do
+        t=$(((n + 1) / 2))
+        if ! "$@" --threads "$t" -o "out.$n.$ext" 2> run.err; then
+            fail "$desc: '$* --threads $t' failed; stderr:"
+            show run.err
+            return 1
+        fi
+    done
+    same_bytes out.1."$ext" out.2."$ext" "$desc: two runs with --threads 1" || ok=0
+    same_bytes out.1."$ext" out.3."$ext" "$desc: --threads 1 vs --threads 2" || ok=0
+    same_bytes out.3."$ext" out.4."$ext" "$desc: two runs with --threads 2" || ok=0
+    cp out.1."$ext" "$desc.$ext"
+    [ $ok = 1 ]
+}

@@ -1,10 +1,10 @@
 #!/bin/bash
 # modeshapes as users run it, on a coarse wheel: the VTU read back by meshio with every field
 # equal to the container's shapes (Model 1 modes and roots, Model 2 roots Phi z, Model 3 modes
-# revolved, recomputed here from the real form), the glTF's morph targets, the gnuplot table
+# revolved, recomputed here from the real form, a wheelset's with wedges at the axis), the glTF's morph targets, the gnuplot table
 # and its PNG, --track, and one-line errors that leave nothing behind.
 . "$(dirname "$0")/lib.sh"
-require profile2mesh extrude3d assemble modes campbell mactrack modeshapes
+require profile2mesh extrude3d assemble modes campbell mactrack modeshapes matinfo
 PY=/usr/bin/python3
 $PY -c 'import meshio, scipy.io' 2> /dev/null || { fail "$PY has no meshio/scipy"; finish; }
 
@@ -27,6 +27,7 @@ campbell --speed 100 --fmax 1500 -i axi.mat -o c3.mat 2> make.err || { fail "cam
 cat > check.py << 'PYEOF'
 import sys, re
 import numpy as np, meshio, scipy.io
+from scipy.spatial import cKDTree
 
 def check(vtu, mat, model, numbers, scale=None):
     m = meshio.read(vtu)
@@ -46,10 +47,12 @@ def check(vtu, mat, model, numbers, scale=None):
         X, Xi = f['Phi'] @ X, f['Phi'] @ Xi
     campbell = 'root_omega' in f
     if model == 'axi':
-        # Node i of station k is section node i % n, at angle node_theta.
+        # Each 3-D node is the section node at its (z, r) (the axis nodes of a wheelset
+        # too, shared by every sector), at angle node_theta.
         th = np.ravel(m.point_data['node_theta'])
-        n = int(f['mesh_nodes'].shape[0])
-        a = np.arange(len(th)) % n
+        P = m.points
+        d, a = cKDTree(f['mesh_nodes']).query(np.stack([P[:, 2], np.hypot(P[:, 0], P[:, 1])], 1))
+        if d.max() > 1e-9: bad.append('a 3-D node is %.3g m from every section node' % d.max())
         h = (f['root_h'] if campbell else f['h']).ravel()
         def shape(k):
             V = X[:, k].reshape(-1, 3)[a]
@@ -70,7 +73,7 @@ def check(vtu, mat, model, numbers, scale=None):
     if len(names) != want: bad.append('%d shape fields, expected %d: %s' % (len(names), want, names[:6]))
     prefix = 'root' if campbell else 'mode'
     pat = r'root_\d+_[0-9.]+kmh_[0-9.]+Hz_h-?\d+_(forward|backward|standing)_(axial|radial|circumferential|rigid)$' if campbell \
-        else r'mode_\d+_[0-9.]+Hz_h\d+_(axial|radial|circumferential|rigid)$'
+        else r'mode_\d+_[0-9.]+Hz_h\d+_(axial|radial|circumferential|rigid|axle-[a-z]+)$'
     for k in numbers:
         base = [nm for nm in names if re.match(r'%s_0*%d_' % (prefix, k), nm) and nm.endswith('_mag')]
         if len(base) != 1: bad.append('no single %s %d _mag field in %s' % (prefix, k, names[:6])); continue
@@ -106,6 +109,15 @@ def extra():
     n = scipy.io.loadmat('ma.mat')['X'].shape[1]
     got = sum(k.endswith('_mag') for k in meshio.read('all.vtu').point_data)
     if got != n: bad.append('default selection: %d shapes, the file has %d modes' % (got, n))
+    # The wheelset revolved: wedges at the axis, its nodes there once, no degenerate cell.
+    w = meshio.read('ws.vtu')
+    types = sorted(set(c.type for c in w.cells))
+    if types != ['hexahedron', 'wedge']: bad.append('wheelset cells %s, expected hexahedron and wedge' % types)
+    for c in w.cells:
+        if any(len(set(row)) != row.size for row in c.data): bad.append('wheelset: a %s with a repeated node' % c.type)
+    on_axis = np.hypot(w.points[:, 0], w.points[:, 1]) < 1e-12
+    if not on_axis.any() or len(np.unique(w.points[on_axis, 2])) != on_axis.sum():
+        bad.append('wheelset: %d axis nodes, not one per axial position' % on_axis.sum())
     return bad
 
 out = []
@@ -135,6 +147,16 @@ vtu_check "axi modes revolved" ma.vtu ma.mat axi 1,2,3,4,5,6,7,8,9,10,11,12
 run_ok "axi campbell to vtu" -- modeshapes --sectors 24 --modes 8:13 -i c3.mat -o c3.vtu
 vtu_check "axi roots revolved" c3.vtu c3.mat axi 8,9,10,11,12,13
 run_ok "default: all modes" -- modeshapes -i ma.mat -o all.vtu
+# A wheelset (its section reaches the axis) revolved: wedges and shared axis nodes.
+if profile2mesh --wheelset standard --size 60 2> make.err | assemble --harmonics 0:2 2>> make.err |
+    modes --fmax 400 -o ws.mat 2>> make.err; then
+    run_ok "wheelset axi modes to vtu" -- modeshapes --sectors 24 -i ws.mat -o ws.vtu
+    vtu_check "wheelset axi modes revolved" ws.vtu ws.mat axi $(seq -s, 1 "$(matinfo ws.mat | awk '$1 == "freq_hz" { split($3, d, "x"); print d[1] }')")
+    run_ok "wheelset tsv" -- modeshapes --sectors 24 --modes 3 -i ws.mat -o ws.tsv
+    run_ok "wheelset glb" -- modeshapes --sectors 24 -i ws.mat -o ws.glb
+else
+    fail "wheelset modes:"; show make.err
+fi
 run_ok "tracks --track 3" -- modeshapes --track 3 -i t2.mat -o tr.vtu
 vtu_check "track 3's roots" tr.vtu t2.mat modal track:3
 echo extra >> tasks.txt

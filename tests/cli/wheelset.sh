@@ -28,9 +28,12 @@ profile2mesh --wheelset standard --wheel paper853 > /dev/null 2> err.txt; rc=$?
 printf '0 0\n100 40\n0 80\n' | profile2mesh --profile - > /dev/null 2> err.txt; rc=$?
 [ $rc = 3 ] && grep -q "single point" err.txt && pass || fail "cone tip: rc $rc $(cat err.txt)"
 
-# extrude3d refuses a section on the axis, in one line.
-extrude3d -i ws.mat > /dev/null 2> err.txt; rc=$?
-[ $rc = 3 ] && [ "$(wc -l < err.txt)" = 1 ] && grep -q "on the axis" err.txt && pass || fail "extrude3d: rc $rc $(cat err.txt)"
+# extrude3d revolves a section on the axis into hexahedra and wedges, one node per axis
+# section node shared by every sector (element_nodes 6 = W6; axis_nodes).
+extrude3d -i ws.mat --sectors 12 -o ws3d.mat 2> err.txt && pass || fail "extrude3d on the wheelset: $(cat err.txt)"
+matinfo ws3d.mat > info.txt 2>&1
+grep -qE "^element_nodes +int64 +[0-9]+x1" info.txt && grep -qE "^axis_nodes +int64 +1x1" info.txt && pass ||
+  fail "wheelset solid mesh without element_nodes/axis_nodes: $(grep -E 'element|axis' info.txt)"
 
 # Model 3 on the wheelset: 2 rigid modes at h = 0 and at h = 1, none at h = 2.
 run_ok "assemble wheelset" -- assemble --harmonics 0:2 -i ws.mat -o wsax.mat
@@ -40,6 +43,27 @@ for h in 0 1 2; do
     want=$([ $h -le 1 ] && echo 2 || echo 0)
     [ "$n" = "$want" ] && pass || fail "h=$h: $n rigid modes, expected $want"
 done
+# The wheelset's own names (analysis/wheelset_labels.hpp): a 'wheels' column; the first
+# flexible h = 1 mode is axle bending, an h = 0 axle torsion with antisymmetric wheels, h = 2
+# rows in symmetric/antisymmetric pairs at one frequency; the container carries the codes.
+header_is modes.tsv mode freq_hz h nc family multiplicity wheels
+awk_check "first flexible h=1 mode: not axle-bending" modes.tsv \
+    'NR > 1 && $3 == 1 && $5 != "rigid" { if ($5 != "axle-bending") print; exit }'
+awk_check "h=0: no axle-torsion with antisymmetric wheels" modes.tsv \
+    'NR > 1 && $3 == 0 && $5 == "axle-torsion" && $7 == "antisymmetric" { n++ } END { if (!n) print "none" }'
+awk_check "h=2 rows not in symmetric/antisymmetric pairs" modes.tsv \
+    'NR > 1 && $3 == 2 { n++; if (n % 2) { f = $2; w = $7 } else if ($2 - f > 1e-3 * f || w != "symmetric" || $7 != "antisymmetric") print }
+     END { if (!n || n % 2) print n " rows" }'
+modes -i wsax.mat --fmax 1000 -o wsm.mat && matinfo wsm.mat > info.txt
+if grep -q 'family_names .*axle-bending,axle-torsion' info.txt && grep -q '^wheels ' info.txt &&
+    grep -q 'wheels_names .*antisymmetric' info.txt; then pass; else
+    fail "wheelset modes container: no wheels / extended family_names"
+    show info.txt 40
+fi
+# frf's --loss names the wheelset's families; a misspelt one is a usage error listing them.
+run_ok "frf wheelset, loss by axle family" -- frf -i wsax.mat --f 50:200 --ppd 20 --loss 'axle-bending:h1=5e-2,axle-torsion=1e-2' --tsv -o f.tsv
+frf -i wsax.mat --f 50:200 --loss 'axle-bend=1e-2' > /dev/null 2> err.txt; rc=$?
+[ $rc = 2 ] && grep -q "axle-torsion" err.txt && pass || fail "frf --loss axle-bend: rc $rc $(cat err.txt)"
 # At speed the transverse translation stays at 0 Hz: h = 1 keeps roots at 0 at 300 km/h.
 run_ok "campbell wheelset" -- campbell -i wsax.mat --speed 0:300:300 --fmax 300 --tsv -o c.tsv
 n=$(awk 'NR > 1 && $1 + 0 == 300 && $3 == 1 && ($5 < 0 ? -$5 : $5) < 1e-3' c.tsv | wc -l)
@@ -47,7 +71,7 @@ n=$(awk 'NR > 1 && $1 + 0 == 300 && $3 == 1 && ($5 < 0 ? -$5 : $5) < 1e-3' c.tsv
 
 # A solid shaft from the shipped text profile (2000 x 160 mm): first torsion c_t / (2L),
 # c_t = sqrt(G / rho) = 3207.66 m/s: 801.915 Hz (exact for a uniform shaft). Q4 converges
-# to it from above as size^2 (measured +0.72 % at 40 mm, +0.23 % at 20, +0.05 % at 10):
+# to it from above as size^2 (measured +0.71 % at 40 mm, +0.18 % at 20, +0.05 % at 10):
 # above, within 1 % at 40 mm, and at least 2.5 x closer at 20 mm.
 torsion() {
     profile2mesh -i "$EW_SRC/share/eulerwheel/profiles/solid_cylinder.txt" --size "$1" |
@@ -65,6 +89,11 @@ if [ -x "$INST/profile2mesh" ] && [ -x "$INST/assemble" ]; then
     cmp -s w.mat wi.mat && pass || fail "paper853 mesh differs from $INST/profile2mesh"
     assemble --harmonics 0:3 -i w.mat > a.mat && "$INST/assemble" --harmonics 0:3 -i wi.mat > ai.mat
     cmp -s a.mat ai.mat && pass || fail "paper853 axi matrices differ from $INST/assemble"
+    if [ -x "$INST/modes" ]; then  # the labels of a single wheel are byte-identical too
+        modes -i a.mat --fmax 3000 > m.mat && "$INST/modes" -i ai.mat --fmax 3000 > mi.mat
+        cmp -s m.mat mi.mat && pass || fail "paper853 modes differ from $INST/modes"
+        modes -i a.mat --fmax 3000 --tsv | grep -q wheels && fail "single wheel: a wheels column" || pass
+    fi
 else
     note "no $INST: single-wheel byte comparison skipped"
 fi

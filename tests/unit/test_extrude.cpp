@@ -1,4 +1,5 @@
-// extrude3d's geometry: revolving a section into hexahedra. Counts, exact cyclic symmetry,
+// extrude3d's geometry: revolving a section into hexahedra (and, where it reaches the axis,
+// wedges around shared axis nodes). Counts, exact cyclic symmetry,
 // orientation, volumes against the closed forms of the faceted/quadratic solids of
 // revolution, conformity (seam included), sets, container round trip, refusals, and the
 // boundary surface of the exports.
@@ -13,6 +14,7 @@
 #include "io/mesh_export.hpp"
 #include "mesh/extrude.hpp"
 #include "mesh/hex_geometry.hpp"
+#include "mesh/solid_element_geometry.hpp"
 #include "mesh/solid_mesh.hpp"
 #include "mesh/structured.hpp"
 
@@ -320,16 +322,184 @@ TEST(Revolve, ReadingRejectsAnInvertedElement) {
 }
 
 TEST(Revolve, Refusals) {
+    // A section element touching the axis at one corner only would revolve into a
+    // degenerate element: lift the axis node in the middle of the bottom edge of a solid
+    // 2 x 2 section, and its two neighbours touch the axis at a corner each.
+    SectionMesh s = structured_rectangle({0, 0.1, 0.0, 0.3}, 2, 2, ElementType::Q4);
+    s.nodes(1, 1) = 0.02;
     try {
-        revolve(structured_rectangle({0, 0.05, 0.0, 0.3}, 2, 3, ElementType::Q4), 12);
-        FAIL() << "a section on the axis was accepted";
+        revolve(s, 12);
+        FAIL() << "a section element touching the axis at a corner was accepted";
     } catch (const ew::DataError& e) {
         const std::string w = e.what();
-        EXPECT_NE(w.find("node 1 of the section is on the axis (r = 0"), std::string::npos) << w;
-        EXPECT_NE(w.find("not supported until wheelsets are"), std::string::npos) << w;
+        EXPECT_NE(w.find("section element 1 touches the axis at its corner node 1 (z = 0 m) only"), std::string::npos) << w;
     }
+    s.nodes(1, 1) = -0.01;
+    EXPECT_THROW(revolve(s, 12), ew::DataError);
     EXPECT_THROW(revolve(annulus(2, 2, ElementType::Q4), 2), ew::UsageError);
     EXPECT_NO_THROW(revolve(annulus(2, 2, ElementType::Q4), 3));
+}
+
+namespace {
+
+// Faces of hexahedra and wedges keyed by their sorted corners (3 or 4; a triangle's
+// fourth entry -1) -> how many elements use them.
+std::map<std::array<int, 4>, int> any_face_use(const SolidMesh& m) {
+    static constexpr int hf[6][4] = {{0, 3, 2, 1}, {4, 5, 6, 7}, {0, 1, 5, 4}, {1, 2, 6, 5}, {2, 3, 7, 6}, {3, 0, 4, 7}};
+    static constexpr int wf[5][4] = {{0, 2, 1, -1}, {3, 4, 5, -1}, {0, 1, 4, 3}, {1, 2, 5, 4}, {2, 0, 3, 5}};
+    std::map<std::array<int, 4>, int> use;
+    for (int e = 0; e < m.num_elements(); ++e) {
+        const bool w = is_wedge(m.element_type(e));
+        for (int f = 0; f < (w ? 5 : 6); ++f) {
+            std::array<int, 4> k;
+            for (int c = 0; c < 4; ++c) {
+                const int l = w ? wf[f][c] : hf[f][c];
+                k[c] = l < 0 ? -1 : m.elements(e, l);
+            }
+            std::sort(k.begin(), k.end());
+            ++use[k];
+        }
+    }
+    return use;
+}
+
+SectionMesh solid_cylinder(int nz, int nr, ElementType t) { return structured_rectangle({kZ0, kZ0 + kL, 0.0, kR1}, nz, nr, t); }
+
+}  // namespace
+
+TEST(RevolveThroughTheAxis, WedgesAndSharedAxisNodes) {
+    for (ElementType t : {ElementType::Q4, ElementType::Q8}) {
+        const int nz = 3, nr = 2, N = 12;
+        const SectionMesh s = solid_cylinder(nz, nr, t);
+        const SolidMesh m = revolve(s, N);
+        const bool q8 = t == ElementType::Q8;
+        const int on_axis = q8 ? 2 * nz + 1 : nz + 1;
+        const int off = s.num_nodes() - on_axis, mid = q8 ? (nz + 1) * nr : 0;
+        EXPECT_EQ(m.axis_nodes, on_axis);
+        EXPECT_EQ(m.section_nodes, off);
+        EXPECT_EQ(m.num_nodes(), (off + mid) * N + on_axis);
+        ASSERT_EQ(m.element_types.size(), static_cast<size_t>(m.num_elements()));
+        int wedges = 0;
+        for (int e = 0; e < m.num_elements(); ++e) {
+            const SolidType et = m.element_type(e);
+            wedges += is_wedge(et);
+            EXPECT_TRUE(et == m.type || et == wedge_of(m.type));
+            for (int a = m.element_node_count(e); a < m.elements.cols(); ++a) EXPECT_EQ(m.elements(e, a), -1);
+            EXPECT_GT(element_min_jacobian_det(m, e), 0) << e;
+        }
+        EXPECT_EQ(wedges, nz * N);
+        // The axis nodes: last, exactly on the axis, each a distinct section node on it.
+        for (int a = m.num_nodes() - on_axis; a < m.num_nodes(); ++a) {
+            EXPECT_EQ(m.nodes(a, 0), 0.0);
+            EXPECT_EQ(m.nodes(a, 1), 0.0);
+            EXPECT_EQ(s.nodes(m.node_section[a], 1), 0.0);
+            EXPECT_EQ(m.nodes(a, 2), s.nodes(m.node_section[a], 0));
+        }
+        // Exactly cyclic off the axis: node k ring + j is node j turned by 2 pi k / N, bit for bit.
+        const int ring = off + mid;
+        for (int k = 1; k < N; ++k) {
+            const double th = 2 * kPi * k / N, c = std::cos(th), sn = std::sin(th);
+            for (int j = 0; j < ring; ++j) {
+                const int a = k * ring + j;
+                EXPECT_EQ(m.node_section[a], m.node_section[j]);
+                const double r = s.nodes(m.node_section[j], 1);
+                if (j < off) {
+                    EXPECT_EQ(m.nodes(a, 0), r * c);
+                    EXPECT_EQ(m.nodes(a, 1), r * sn);
+                }
+            }
+        }
+        // Volume of the faceted (H8/W6) or quadratic (H20/W15) cylinder, as for annuli.
+        double v = 0;
+        for (int e = 0; e < m.num_elements(); ++e) v += element_volume(m, e);
+        const double h = kPi / N;
+        const double exact = q8 ? N * kL * kR1 * kR1 * std::sin(h) * (1 + (1 - std::cos(h)) / 3)
+                                : 0.5 * N * std::sin(2 * kPi / N) * kR1 * kR1 * kL;
+        EXPECT_NEAR(v, exact, 1e-13 * exact) << to_string(m.type);
+        // Conforming: each face shared by at most two elements; the boundary is the
+        // outer surface and the two end faces (wedges: triangles at the ends).
+        int boundary = 0;
+        for (const auto& [key, n] : any_face_use(m)) {
+            ASSERT_LE(n, 2);
+            boundary += n == 1;
+        }
+        EXPECT_EQ(boundary, (nz + 2 * nr) * N);
+        std::vector<int> used(m.num_nodes(), 0);
+        for (int e = 0; e < m.num_elements(); ++e)
+            for (int a = 0; a < m.element_node_count(e); ++a) used[m.elements(e, a)] = 1;
+        EXPECT_EQ(std::count(used.begin(), used.end(), 0), 0);
+    }
+}
+
+TEST(RevolveThroughTheAxis, SectionsOffTheAxisKeepTheirNumbering) {
+    // Nothing in the layout of an annulus changes: no element types, no axis nodes, and
+    // the container has no variables it did not have.
+    const SolidMesh m = revolve(annulus(2, 2, ElementType::Q8), 6);
+    EXPECT_TRUE(m.element_types.empty());
+    EXPECT_EQ(m.axis_nodes, 0);
+    ew::io::MatFile f;
+    put_solid_mesh(f, m);
+    EXPECT_FALSE(f.has("element_nodes"));
+    EXPECT_FALSE(f.has("axis_nodes"));
+}
+
+TEST(RevolveThroughTheAxis, ContainerRoundTripAndRefusals) {
+    for (ElementType t : {ElementType::Q4, ElementType::Q8}) {
+        const SolidMesh m = revolve(solid_cylinder(2, 2, t), 6);
+        ew::io::MatFile f;
+        put_solid_mesh(f, m);
+        std::stringstream buf;
+        ew::io::write_mat(buf, f);
+        const std::string bytes = buf.str();
+        std::istringstream in(bytes);
+        const SolidMesh r = get_solid_mesh(ew::io::read_mat(in, "test"));
+        EXPECT_EQ(r.elements, m.elements);
+        EXPECT_EQ(r.element_types, m.element_types);
+        EXPECT_EQ(r.axis_nodes, m.axis_nodes);
+        EXPECT_EQ(r.section_nodes, m.section_nodes);
+        EXPECT_EQ(r.nodes, m.nodes);
+        EXPECT_EQ(r.node_section, m.node_section);
+        ew::io::MatFile f2;
+        put_solid_mesh(f2, r);
+        std::stringstream buf2;
+        ew::io::write_mat(buf2, f2);
+        EXPECT_EQ(buf2.str(), bytes);
+
+        auto refused = [&](auto edit, const std::string& what) {
+            ew::io::MatFile g = f;
+            edit(g);
+            try {
+                get_solid_mesh(g);
+                ADD_FAILURE() << "accepted: " << what;
+            } catch (const ew::DataError& e) {
+                EXPECT_NE(std::string(e.what()).find(what), std::string::npos) << e.what();
+            }
+        };
+        const int npe = nodes_per_element(m.type);
+        int w = 0;
+        while (!is_wedge(m.element_type(w))) ++w;
+        refused([&](ew::io::MatFile& g) {
+            ew::io::IntArray c = g.ints("element_nodes");
+            c.data[static_cast<size_t>(w)] = 7;
+            g.set("element_nodes", std::move(c));
+        }, "element_nodes(" + std::to_string(w + 1) + ") = 7");
+        refused([&](ew::io::MatFile& g) {
+            ew::io::IntArray el = g.ints("elements");
+            el.data[static_cast<size_t>(w + (npe - 1) * el.rows)] = 1;
+            g.set("elements", std::move(el));
+        }, "row ends in zeros");
+        refused([&](ew::io::MatFile& g) {
+            Eigen::MatrixXd x = g.dense("nodes");
+            x(x.rows() - 1, 0) = 1e-3;
+            g.set("nodes", std::move(x));
+        }, "on the axis) but has x = ");
+        refused([&](ew::io::MatFile& g) {
+            ew::io::IntArray c = g.ints("element_nodes");
+            c.data.pop_back();
+            c.rows -= 1;
+            g.set("element_nodes", std::move(c));
+        }, "element_nodes: expected");
+    }
 }
 
 TEST(Surface, ClosedOutwardAndEnclosingTheVolume) {

@@ -1,5 +1,6 @@
 // Global identities of the Model 1 matrices (formulation.md, "Exact identities") on small
-// revolved annuli (r 0.2..0.4 m, z 0..0.05 m): 3 x 2 Q4 -> H8 and Q8 -> H20.
+// revolved annuli (r 0.2..0.4 m, z 0..0.05 m): 3 x 2 Q4 -> H8 and Q8 -> H20; and on a
+// solid cylinder (r 0..0.4 m) whose axis elements are wedges W6 / W15.
 #include "core/errors.hpp"
 #include "mesh/extrude.hpp"
 #include "mesh/structured.hpp"
@@ -249,6 +250,92 @@ TEST(Fe3dMesh, WrongMeshesAreRefused) {
     EXPECT_THROW(models::assemble_fe3d(solid(mesh::ElementType::Q4, 6), {-1, 0.3, 7850}, Stiffening::Prestress),
                  UsageError);
 }
+
+// A solid cylinder r 0..0.4 m (the section reaches the axis): wedges around shared axis
+// nodes, with the same identities.
+class Fe3dThroughTheAxis : public ::testing::TestWithParam<mesh::ElementType> {
+protected:
+    static mesh::SolidMesh cylinder(int sectors = 12) {
+        return mesh::revolve(mesh::structured_rectangle({Z0, Z1, 0.0, R1}, 3, 2, GetParam()), sectors);
+    }
+};
+
+TEST_P(Fe3dThroughTheAxis, SymmetryMassRigidModesAndThePrestress) {
+    const auto m = cylinder();
+    ASSERT_TRUE(m.has_wedges());
+    const auto A = models::assemble_fe3d(m, kSteel, Stiffening::Prestress, 1);
+    EXPECT_EQ(asymmetry(A.M), 0.0);
+    EXPECT_EQ(asymmetry(A.K), 0.0);
+    EXPECT_EQ(asymmetry(A.B2), 0.0);
+    EXPECT_EQ(asymmetry(A.Kg), 0.0);
+    EXPECT_EQ(asymmetry(A.Ks), 0.0);
+    EXPECT_LT(skewness(A.G), 1e-13 * max_abs(A.G));
+    // Mass: the faceted / quadratic cylinder (element_volume with r0 = 0).
+    const double D = 2 * kPi / 12;
+    double swept = 0.5 * std::sin(D);
+    if (A.mesh.type == mesh::SolidType::H20) swept += 2.0 / 3.0 * (2 * std::sin(D / 2)) * (1 - std::cos(D / 2));
+    const double V = R1 * R1 / 2 * (Z1 - Z0) * 12 * 2 * swept;
+    for (int k = 0; k < 3; ++k) {
+        const Eigen::VectorXd t = field(A.mesh, k);
+        EXPECT_NEAR(t.dot(A.M * t), kSteel.rho * V, 1e-12 * kSteel.rho * V) << "component " << k;
+    }
+    const Eigen::VectorXd r = radial(A.mesh);
+    const double Ip = r.dot(A.M * r);
+    EXPECT_NEAR(A.c.dot(r), Ip, 1e-12 * Ip);
+    EXPECT_NEAR(r.dot(A.B2 * r), Ip, 1e-12 * Ip);
+    // Exactly six rigid modes; translations and rotations in the null space of K.
+    const Eigen::VectorXd w = frequencies(A.K, A.M);
+    int zero = 0;
+    for (Eigen::Index i = 0; i < w.size(); ++i) zero += std::abs(w(i)) < 1e-12 * w.maxCoeff();
+    EXPECT_EQ(zero, 6) << "lowest " << w.head(8).transpose();
+    for (int k = 0; k < 6; ++k) EXPECT_LT(rel(A.K, field(A.mesh, k)), 1e-13) << "rigid motion " << k;
+    for (int k = 0; k < 3; ++k) {
+        const Eigen::VectorXd v = field(A.mesh, k);
+        EXPECT_LT(rel(A.G, v), 1e-14) << k;
+        EXPECT_LT(rel(A.B2, v), 1e-14) << k;
+        EXPECT_LT(rel(A.Ks, v), 1e-13) << k;
+    }
+    // The spin is balanced by the prestress, as on annuli.
+    const Eigen::VectorXd spin = field(A.mesh, 5);
+    EXPECT_NEAR(spin.dot(A.Kg * spin), Ip, 1e-9 * Ip);
+    EXPECT_LT(rel(A.Ks, spin), A.mesh.type == mesh::SolidType::H8 ? 1e-11 : 3e-5);
+    EXPECT_GT(rel(A.B2, spin), 1e-3);
+    // The cyclic prestate (axis nodes keep u_z only) is the general one.
+    const Eigen::VectorXd u = models::solve_centrifugal_3d(A.K, A.c, A.M, A.mesh, false);
+    EXPECT_LT((u - A.u1).norm(), 1e-10 * A.u1.norm());
+    EXPECT_LT((A.K * A.u1 - A.c).norm(), 1e-10 * A.c.norm());
+    const double umax = A.u1.cwiseAbs().maxCoeff();
+    for (int a = A.mesh.num_nodes() - A.mesh.axis_nodes; a < A.mesh.num_nodes(); ++a) {
+        EXPECT_LT(std::abs(A.u1(3 * a)), 1e-12 * umax);  // no lateral motion on the axis
+        EXPECT_LT(std::abs(A.u1(3 * a + 1)), 1e-12 * umax);
+    }
+}
+
+TEST_P(Fe3dThroughTheAxis, SameBytesWhateverTheThreadCount) {
+    const auto a = models::assemble_fe3d(cylinder(), kSteel, Stiffening::Prestress, 1);
+    const auto b = models::assemble_fe3d(cylinder(), kSteel, Stiffening::Prestress, 3);
+    auto same = [](const io::SparseReal& x, const io::SparseReal& y) {
+        return x.nonZeros() == y.nonZeros() &&
+               std::memcmp(x.valuePtr(), y.valuePtr(), sizeof(double) * x.nonZeros()) == 0 &&
+               std::memcmp(x.innerIndexPtr(), y.innerIndexPtr(), sizeof(int) * x.nonZeros()) == 0;
+    };
+    EXPECT_TRUE(same(a.K, b.K));
+    EXPECT_TRUE(same(a.M, b.M));
+    EXPECT_TRUE(same(a.G, b.G));
+    EXPECT_TRUE(same(a.Ks, b.Ks));
+    EXPECT_EQ(std::memcmp(a.u1.data(), b.u1.data(), sizeof(double) * a.u1.size()), 0);
+}
+
+TEST(Fe3dMesh, WedgeRowsMustEndInMinusOne) {
+    auto m = mesh::revolve(mesh::structured_rectangle({Z0, Z1, 0.0, R1}, 2, 2, mesh::ElementType::Q4), 6);
+    int w = 0;
+    while (!mesh::is_wedge(m.element_type(w))) ++w;
+    m.elements(w, 7) = 0;
+    EXPECT_THROW(models::assemble_fe3d(m, kSteel, Stiffening::Prestress), DataError);
+}
+
+INSTANTIATE_TEST_SUITE_P(W6AndW15, Fe3dThroughTheAxis, ::testing::Values(mesh::ElementType::Q4, mesh::ElementType::Q8),
+                         [](const auto& i) { return i.param == mesh::ElementType::Q4 ? "H8W6" : "H20W15"; });
 
 INSTANTIATE_TEST_SUITE_P(H8AndH20, Fe3d, ::testing::Values(mesh::ElementType::Q4, mesh::ElementType::Q8),
                          [](const auto& i) { return i.param == mesh::ElementType::Q4 ? "H8" : "H20"; });

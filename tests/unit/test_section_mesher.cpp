@@ -188,11 +188,55 @@ TEST(SectionMesher, DiskAndAxleProfiles) {
         EXPECT_TRUE(m.flange_back_nodes.empty());
         expect_conforming(m, {{0, 0.1}, {0.02, 0.1}, {0.02, 0.4}, {0, 0.4}});
     }
-    // A solid axle section touching the axis is meshed (the solver stage decides about r = 0).
-    SectionMesh axle = text_mesh("0 0\n100 0\n100 80\n0 80\n", 10.0);
-    double sum = 0;
-    for (int e = 0; e < axle.num_elements(); ++e) sum += element_area(axle, e);
-    EXPECT_NEAR(sum, 0.1 * 0.08, 1e-9 * 0.008);
+}
+
+// A solid axle section: the strip along the axis is structured, so every element that
+// touches the axis does so along a whole edge (a single corner would revolve into a solid
+// that is neither a hexahedron nor a wedge).
+TEST(SectionMesher, AxleMeetsTheAxisAlongElementEdges) {
+    for (auto t : {ElementType::Q4, ElementType::Q8})
+        for (double size : {10.0, 23.0}) {
+            SectionMesh axle = text_mesh("0 0\n100 0\n100 80\n0 80\n", size, t);
+            double sum = 0;
+            int axis_edges = 0;
+            for (int e = 0; e < axle.num_elements(); ++e) {
+                sum += element_area(axle, e);
+                EXPECT_GT(ew::mesh::scaled_jacobian(axle, e), 0.0) << "element " << e;
+                int on = 0, edges = 0;
+                for (int k = 0; k < 4; ++k) {
+                    const bool a = axle.nodes(axle.elements(e, k), 1) == 0.0;
+                    const bool b = axle.nodes(axle.elements(e, (k + 1) % 4), 1) == 0.0;
+                    on += a;
+                    if (a && b) {
+                        ++edges;
+                        if (t == ElementType::Q8) EXPECT_EQ(axle.nodes(axle.elements(e, 4 + k), 1), 0.0);
+                    } else if (t == ElementType::Q8) {
+                        EXPECT_GT(axle.nodes(axle.elements(e, 4 + k), 1), 0.0);
+                    }
+                }
+                EXPECT_TRUE(on == 0 || (on == 2 && edges == 1)) << "element " << e << ": " << on << " corners on the axis";
+                axis_edges += edges;
+            }
+            EXPECT_NEAR(sum, 0.1 * 0.08, 1e-9 * 0.008);
+            // The axis is covered by element edges: 100 mm of them at about --size each.
+            EXPECT_GE(axis_edges, static_cast<int>(100 / size));
+            expect_conforming(axle, {{0, 0}, {0.1, 0}, {0.1, 0.08}, {0, 0.08}});
+            auto q = ew::mesh::quality(axle);
+            EXPECT_GT(q.min_angle_deg, 15.0);
+            EXPECT_GT(q.min_scaled_jacobian, 0.3);
+        }
+}
+
+// The strip needs end faces at constant z where the section leaves the axis.
+TEST(SectionMesher, SlopedEdgeToTheAxisIsRejected) {
+    try {
+        text_mesh("0 0\n100 0\n80 80\n0 80\n", 10.0);
+        ADD_FAILURE() << "sloped end face accepted";
+    } catch (const ew::DataError& e) {
+        EXPECT_NE(std::string(e.what()).find("t.txt:3: the edge from (80, 80) mm to the axis at (100, 0) mm is not perpendicular"),
+                  std::string::npos)
+            << e.what();
+    }
 }
 
 TEST(SectionMesher, FinerSizeGivesMoreNodes) {

@@ -4,6 +4,7 @@
 #include "core/errors.hpp"
 #include "geometry/wheelset.hpp"
 #include "io/matfile.hpp"
+#include "mesh/mesh_quality.hpp"
 #include "models/axis_regularity.hpp"
 
 #include <gtest/gtest.h>
@@ -137,6 +138,67 @@ TEST(WheelsetSection, SymmetricConformingMeshWithTwoContacts) {
     EXPECT_EQ(loop + 1, next.size()) << "boundary is not one loop";
     const long edges = static_cast<long>(next.size()) + interior / 2;
     EXPECT_EQ(static_cast<long>(corners.size()) - edges + m.num_elements(), 1);
+}
+
+// Every element with a node on the axis has a whole edge there (Q8: its mid-side too) and
+// none touches it at a single corner, so extrude3d revolves it into wedges; the mesh still
+// covers the section (area), is valid (Jacobians) and of fair shape; the named sets are
+// where they were.
+TEST(WheelsetSection, ElementsMeetTheAxisAlongEdges) {
+    struct Case {
+        const char* name;
+        double size_mm;
+        mesh::ElementType type;
+    };
+    const Case cases[] = {{"standard", 30, mesh::ElementType::Q4},       {"standard", 30, mesh::ElementType::Q8},
+                          {"standard", 18.5, mesh::ElementType::Q4},     {"standard", 18.5, mesh::ElementType::Q8},
+                          {"standard_discs", 30, mesh::ElementType::Q4}, {"standard_discs", 30, mesh::ElementType::Q8}};
+    for (const Case& c : cases) {
+        SCOPED_TRACE(std::string(c.name) + " --size " + std::to_string(c.size_mm) + " " + mesh::to_string(c.type));
+        auto ws = builtin_wheelset(c.name, std::min(c.size_mm / 2, 2.0) * 1e-3);
+        MeshOptions mo;
+        mo.size = c.size_mm * 1e-3;
+        mo.type = c.type;
+        MeshReport rep;
+        mesh::SectionMesh m = mesh_wheelset(ws, mo, &rep);
+        const bool q8 = c.type == mesh::ElementType::Q8;
+        double area = 0;
+        int axis_edges = 0;
+        for (int e = 0; e < m.num_elements(); ++e) {
+            area += element_area(m, e);
+            EXPECT_GT(mesh::scaled_jacobian(m, e), 0.0) << "element " << e;
+            int corners = 0, edges = 0;
+            for (int k = 0; k < 4; ++k) {
+                const bool a = m.nodes(m.elements(e, k), 1) == 0.0, b = m.nodes(m.elements(e, (k + 1) % 4), 1) == 0.0;
+                corners += a;
+                edges += a && b;
+                if (q8) EXPECT_EQ(m.nodes(m.elements(e, 4 + k), 1) == 0.0, a && b) << "element " << e << " mid-side " << k;
+            }
+            EXPECT_TRUE(corners == 0 || (corners == 2 && edges == 1))
+                << "element " << e << " has " << corners << " corners on the axis, " << edges << " edges";
+            axis_edges += edges;
+        }
+        // The axis, 2180 mm long, is covered by element edges of about --size.
+        EXPECT_GE(axis_edges, static_cast<int>(2180 / c.size_mm));
+        Profile meshed;
+        meshed.vertices = rep.boundary;
+        EXPECT_NEAR(area, 2 * meshed.area(), 1e-12);
+        EXPECT_NEAR(area, ws.full.area(), 5e-4 * ws.full.area());
+        EXPECT_GE(rep.min_angle_deg, 15.0);
+        EXPECT_GE(rep.min_scaled_jacobian, 0.3);
+        EXPECT_NEAR(m.nodes(m.contact_node, 0), 0.750, 1e-12);
+        EXPECT_EQ(m.nodes(m.contact_node, 1), 0.4265);
+        EXPECT_NEAR(m.nodes(m.contact_node_2, 0), -0.750, 1e-12);
+        for (int v : m.flange_back_nodes) EXPECT_NEAR(m.nodes(v, 0), 0.680, 1e-12);
+        for (int v : m.flange_back_nodes_2) EXPECT_NEAR(m.nodes(v, 0), -0.680, 1e-12);
+        ASSERT_EQ(m.tread_nodes.size(), m.tread_nodes_2.size());
+        for (size_t k = 0; k < m.tread_nodes.size(); ++k) {
+            EXPECT_EQ(m.nodes(m.tread_nodes_2[k], 0), -m.nodes(m.tread_nodes[k], 0));
+            EXPECT_EQ(m.nodes(m.tread_nodes_2[k], 1), m.nodes(m.tread_nodes[k], 1));
+            EXPECT_GT(m.nodes(m.tread_nodes[k], 1), 0.42);  // on the running surface, not the axle
+        }
+        EXPECT_EQ(static_cast<int>(models::axis_nodes(m).size()), axis_edges * (q8 ? 2 : 1) + 1);
+    }
 }
 
 TEST(WheelsetSection, ContainerKeepsBothWheels) {

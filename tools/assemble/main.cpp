@@ -13,6 +13,7 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <vector>
 
 namespace {
 
@@ -26,6 +27,33 @@ double material_value(const ew::cli::Args& a, const std::string& name, bool posi
     const double v = a.real(name, -1e300, 1e300);
     if (positive && !(v > 0)) throw ew::UsageError("--" + name + ": must be > 0; got " + a.str(name));
     return v;
+}
+
+// Pairs of nodes that share an element (the node pattern's nonzeros, diagonal included).
+double node_pairs(const ew::mesh::SolidMesh& m) {
+    const int n = m.num_nodes(), ne = m.num_elements();
+    std::vector<int> start(static_cast<size_t>(n) + 1, 0), list;
+    for (int e = 0; e < ne; ++e)
+        for (int a = 0; a < m.element_node_count(e); ++a) ++start[static_cast<size_t>(m.elements(e, a)) + 1];
+    for (int i = 0; i < n; ++i) start[i + 1] += start[i];
+    list.resize(static_cast<size_t>(start.back()));
+    std::vector<int> fill(start.begin(), start.end() - 1);
+    for (int e = 0; e < ne; ++e)
+        for (int a = 0; a < m.element_node_count(e); ++a) list[static_cast<size_t>(fill[m.elements(e, a)]++)] = e;
+    std::vector<int> mark(static_cast<size_t>(n), -1);
+    double pairs = 0;
+    for (int b = 0; b < n; ++b)
+        for (int k = start[b]; k < start[b + 1]; ++k) {
+            const int e = list[static_cast<size_t>(k)];
+            for (int a = 0; a < m.element_node_count(e); ++a) {
+                const int c = m.elements(e, a);
+                if (mark[static_cast<size_t>(c)] != b) {
+                    mark[static_cast<size_t>(c)] = b;
+                    ++pairs;
+                }
+            }
+        }
+    return pairs;
 }
 
 }  // namespace
@@ -96,6 +124,7 @@ int main(int argc, char** argv) {
         using Clock = std::chrono::steady_clock;
         const auto& a = ctx.args();
         const std::string model = a.choice("model", {"axi", "fe3d", "modal"});
+        ctx.check_container_output();
         if (model == "fe3d" && a.given("kinematics") && a.str("kinematics") == "paper")
             throw ew::UsageError("--kinematics paper does not apply to --model fe3d (Cartesian components are exact)");
         if (model == "fe3d" && a.given("harmonics"))
@@ -160,10 +189,19 @@ int main(int argc, char** argv) {
         const std::string other = model == "fe3d" ? "section-mesh" : "solid-mesh";
         if (in.has("kind") && std::holds_alternative<std::string>(in.get("kind")) && in.text("kind") == other)
             throw ew::DataError("--model " + model + " needs a " + needs + (model == "fe3d" ? " (extrude3d)" : " (profile2mesh)") +
-                                "; got a " + other + " on " + ctx.input_name());
+                                "; got a " + other + (ctx.input_name() == "stdin" ? " on stdin" : " in " + ctx.input_name()));
         ew::io::expect_kind(in, needs, ctx.input_name());
         if (model == "fe3d") {
             const ew::mesh::SolidMesh solid = ew::mesh::get_solid_mesh(in);
+            {
+                // Per nonzero of K (9 per pair of nodes sharing an element): the seven 3-D
+                // matrices as stored (K, Kg, Ks 9 values per node pair, M, G, B1, B2 3; 12 B a
+                // value with its index) 52 B, and the assembly's value arrays with the prestress
+                // Cholesky of K 28 B: the measured peak (bench/RESULTS-memory.md).
+                const double knz = 9.0 * node_pairs(solid);
+                ctx.memory_budget().require({{"3-D matrices", 52 * knz}, {"assembly work space and prestress factor", 28 * knz}},
+                                            "use a coarser mesh (profile2mesh --size, extrude3d --sectors)");
+            }
             const auto s1 = Clock::now();
             ew::models::Fe3dMatrices m = ew::models::assemble_fe3d(solid, mat, stiffening, ctx.threads());
             const long knz = m.K.nonZeros();

@@ -5,6 +5,7 @@
 #include "analysis/solid_campbell.hpp"
 #include "cli/ranges.hpp"
 #include "cli/tool.hpp"
+#include "solve/memory_estimates.hpp"
 #include "core/errors.hpp"
 #include "core/units.hpp"
 #include "io/container.hpp"
@@ -89,8 +90,16 @@ int main(int argc, char** argv) {
         for (double v : speeds)
             if (v < 0) throw UsageError("speeds must be >= 0 (the sense of rotation is fixed: +z)");
 
+        if (!a.flag("tsv") && !a.flag("table")) ctx.check_container_output();
         io::MatFile in = ctx.read_container();
         const std::string kind = io::expect_kind_of(in, {"axi-matrices", "fe3d-matrices", "modal-matrices"}, ctx.input_name());
+        // Matrices twice while taken out of the container, then once; the roots' vectors
+        // (speeds x roots x DOF, complex) at most one per basis vector per speed. The 3-D
+        // factorisations are checked by the solvers themselves (lib/solve).
+        const double matrices = solve::container_bytes(in);
+        ctx.memory_budget().require({{"matrices read", matrices}, {"their copy", matrices}},
+                                    "use a coarser mesh (--size, --sectors) or fewer harmonics");
+        const MemoryBudget::Hold held = ctx.memory_budget().hold(matrices, "matrices");
         const bool fe3d = kind == "fe3d-matrices", modal = kind == "modal-matrices";
         if (fe3d && a.flag("table")) throw UsageError("--table: the paper's Table 1 layout is made from the axi model");
         if (modal && a.flag("table")) throw UsageError("--table: the paper's Table 1 layout is made from the axi model");

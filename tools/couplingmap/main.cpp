@@ -32,6 +32,7 @@ int main(int argc, char** argv) {
          "the maps of a coarse 3-D wheel's modes below 4 kHz, and the inter-harmonic coupling"},
     };
     return cli::run(argc, argv, spec, [&](cli::Context& ctx) {
+        if (!ctx.args().flag("tsv")) ctx.check_container_output();
         io::MatFile in = ctx.read_container();
         io::expect_kind(in, "modal-matrices", ctx.input_name());
         const models::ModalMatrices m = models::get_modal_matrices(in);

@@ -83,12 +83,21 @@ std::string ms(double s) {
     return b;
 }
 
+// " (W wedges, A nodes on the axis)" for meshes through the axis, else nothing.
+std::string wedge_note(const ew::mesh::SolidMesh& m) {
+    if (!m.has_wedges() && m.axis_nodes == 0) return "";
+    int w = 0;
+    for (int e = 0; e < m.num_elements(); ++e) w += ew::mesh::is_wedge(m.element_type(e));
+    return " (" + std::to_string(w) + " of them " + ew::mesh::to_string(ew::mesh::wedge_of(m.type)) + ", " +
+           std::to_string(m.axis_nodes) + " nodes on the axis)";
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
     ew::cli::Spec spec;
     spec.name = "extrude3d";
-    spec.purpose = "revolve a section mesh into a 3-D solid mesh of hexahedra (Model 1's geometry)";
+    spec.purpose = "revolve a section mesh into a 3-D solid mesh of hexahedra and axis wedges (Model 1's geometry)";
     spec.synopsis =
         "extrude3d [--sectors N] [--perturb KIND:K:A] [--export FILE[,FILE...]] [--inp-modes N] [-i FILE] [-o FILE]";
     spec.description =
@@ -103,8 +112,13 @@ int main(int argc, char** argv) {
         "\n"
         "  The section's sets are carried into 3-D: tread_nodes and flange_back_nodes at every\n"
         "  station, contact_nodes the circle of the contact point by increasing angle, and R0.\n"
-        "  A section that reaches the axis (r = 0) is refused: solids through the axis need\n"
-        "  wheelset meshes, which are not supported yet.\n"
+        "  A section that reaches the axis (r = 0, a wheelset: profile2mesh --wheelset) is\n"
+        "  revolved exactly cyclic without degenerate elements: each section node on the axis\n"
+        "  becomes one node shared by all sectors (numbered after all the stations' nodes;\n"
+        "  axis_nodes says how many), and each section element with an edge on the axis a\n"
+        "  wedge in every sector, W6 from a Q4, W15 from a Q8 (Abaqus C3D6/C3D15 node order;\n"
+        "  element_nodes holds each element's node count). A section element touching the\n"
+        "  axis at a single corner is refused, naming it.\n"
         "\n"
         "  --export writes, by each file's extension (comma-separated list for several):\n"
         "    .vtu   VTK XML unstructured grid (ParaView), node sets as 0/1 point arrays\n"
@@ -168,10 +182,27 @@ int main(int argc, char** argv) {
         std::optional<ew::mesh::Perturbation> perturb;
         if (a.given("perturb")) perturb = ew::mesh::parse_perturbation(a.str("perturb"));
 
+        ctx.check_container_output();
         ew::io::MatFile in = ctx.read_container();
         ew::io::expect_kind(in, "section-mesh", ctx.input_name());
         const ew::mesh::SectionMesh section = ew::mesh::get_section_mesh(in);
 
+        {
+            // The 3-D mesh (coordinates, section index and angle per node, 36 B, and the
+            // revolution's work arrays: 72 B a node measured; 4 B per element node), the
+            // container's doubles (24 B a node, 8 B an element node) and the file's bytes as
+            // buffered for writing (as many). A Q8 section gives H20 bricks, whose mid-sector
+            // nodes add one per corner node. Checked against the peak resident memory at 2,000
+            // and 8,000 sectors (bench/RESULTS-memory.md).
+            const double ns = section.num_nodes(), es = section.num_elements();
+            const bool q8 = section.type == ew::mesh::ElementType::Q8;
+            const double nodes = ns * sectors * (q8 ? 1.5 : 1.0), elem_nodes = es * sectors * (q8 ? 20 : 8);
+            const double container = 24 * nodes + 8 * elem_nodes;
+            ctx.memory_budget().require({{"3-D mesh", 72 * nodes + 4 * elem_nodes},
+                                         {"its container", container},
+                                         {"output buffer", container}},
+                                        "use fewer --sectors or a coarser section (profile2mesh --size)");
+        }
         const auto t0 = std::chrono::steady_clock::now();
         ew::mesh::SolidMesh m = ew::mesh::revolve(section, sectors);
         if (perturb) {
@@ -184,7 +215,8 @@ int main(int argc, char** argv) {
         const auto t1 = std::chrono::steady_clock::now();
         ctx.detail(std::to_string(section.num_nodes()) + "-node " + ew::mesh::to_string(section.type) + " section x " +
                    std::to_string(sectors) + " sectors: " + std::to_string(m.num_nodes()) + " nodes, " +
-                   std::to_string(m.num_elements()) + " " + ew::mesh::to_string(m.type) + " elements, " +
+                   std::to_string(m.num_elements()) + " " + ew::mesh::to_string(m.type) + " elements" +
+                   wedge_note(m) + ", " +
                    std::to_string(3L * m.num_nodes()) + " DOF (" + ms(std::chrono::duration<double>(t1 - t0).count()) + ")");
         if (perturb) {
             const ew::mesh::WheelZones z = ew::mesh::wheel_zones(section);

@@ -2,15 +2,24 @@
 #include "cli/ranges.hpp"
 #include "cli/tool.hpp"
 #include "core/errors.hpp"
+#include "core/memory.hpp"
 #include "core/units.hpp"
 #include "io/container.hpp"
 #include "response/frf.hpp"
+#include "solve/memory_estimates.hpp"
 
 #include <chrono>
 #include <cstdio>
 #include <sstream>
 
 using namespace ew;
+
+namespace {
+// Peak memory of Eigen's UmfPackLU per nonzero of the Cholesky factor of K, measured
+// (bench/RESULTS-memory.md): complex values and indices of L and U, and UMFPACK's frontal
+// work space.
+constexpr double kLuBytesPerCholeskyNonzero = 88.0;
+}  // namespace
 
 int main(int argc, char** argv) {
     cli::Spec spec;
@@ -106,8 +115,13 @@ int main(int argc, char** argv) {
         if (a.given("force-point")) fs.force_point = cli::parse_point_zrt(a.str("force-point"), "force-point");
         fs.threads = ctx.threads();
 
+        if (!a.flag("tsv")) ctx.check_container_output();
         io::MatFile in = ctx.read_container();
         const std::string kind = io::expect_kind_of(in, {"axi-matrices", "fe3d-matrices", "modal-matrices"}, ctx.input_name());
+        const double matrices = solve::container_bytes(in);
+        const std::string advice = "use a coarser mesh (--size, --sectors) or Model 2 (assemble --model modal)";
+        ctx.memory_budget().require({{"matrices read", matrices}, {"their copy", matrices}}, advice);
+        const MemoryBudget::Hold held = ctx.memory_budget().hold(2 * matrices, "matrices and their copy");
         const bool axi = kind == "axi-matrices";
         if (a.given("residual") && kind != "modal-matrices")
             throw UsageError("--residual applies to modal matrices (Model 2) only");
@@ -135,7 +149,9 @@ int main(int argc, char** argv) {
             const models::ModalMatrices m = models::get_modal_matrices(in);
             speed(m.mesh.R0);
             if (a.given("residual")) {
-                const models::Fe3dMatrices full = models::get_fe3d_matrices(ctx.read_container_file(a.str("residual")));
+                const io::MatFile res = ctx.read_container_file(a.str("residual"));
+                io::expect_kind(res, "fe3d-matrices", a.str("residual"));
+                const models::Fe3dMatrices full = models::get_fe3d_matrices(res);
                 r = response::frf_modal(m, fs, &full);
             } else {
                 r = response::frf_modal(m, fs);
@@ -144,6 +160,15 @@ int main(int argc, char** argv) {
             if (!a.given("method")) fs.method = response::FrfMethod::Direct;
             const models::Fe3dMatrices m = models::get_fe3d_matrices(in);
             speed(m.mesh.R0);
+            // UMFPACK's complex LU of the dynamic stiffness (pattern of K, symmetric): its
+            // L and U from the fill of CHOLMOD's symbolic Cholesky of K, by the measured ratio
+            // of bench/RESULTS-memory.md (UMFPACK keeps more than the two triangles).
+            const double lnz = solve::cholesky_factor_nonzeros(m.K);
+            ctx.memory_budget().require({{"UMFPACK complex LU", kLuBytesPerCholeskyNonzero * lnz},
+                                         {"complex dynamic stiffness", 2 * solve::sparse_bytes(m.K, 16)}},
+                                        advice);
+            ctx.detail("Cholesky fill of K " + std::to_string(static_cast<long long>(lnz)) + " nonzeros: LU estimate " +
+                       format_bytes(kLuBytesPerCholeskyNonzero * lnz));
             r = response::frf_solid(m, fs);
         }
         const double dt = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();

@@ -94,6 +94,7 @@ int main(int argc, char** argv) {
     return cli::run(argc, argv, spec, [&](cli::Context& ctx) {
         const auto& a = ctx.args();
         if (a.flag("tsv") && a.flag("events")) throw UsageError("give --tsv or --events, not both");
+        if (!a.flag("tsv") && !a.flag("events")) ctx.check_container_output();
         io::MatFile in = ctx.read_container();
         io::expect_kind(in, "campbell", ctx.input_name());
         const std::string model = in.has("model") ? in.text("model") : std::string("axi");

@@ -6,6 +6,7 @@
 #include "io/container.hpp"
 #include "models/axi_matrices.hpp"
 #include "models/fe3d_matrices.hpp"
+#include "solve/memory_estimates.hpp"
 
 #include <cstdio>
 
@@ -53,7 +54,15 @@ int main(int argc, char** argv) {
         double fmax = ctx.args().real("fmax", 1.0, 1e6);
         if (ctx.args().given("count") && ctx.args().given("fmax")) throw UsageError("give --fmax or --count, not both");
         const int count = ctx.args().given("count") ? static_cast<int>(ctx.args().integer("count", 1, 100000)) : 0;
+        if (!ctx.args().flag("tsv")) ctx.check_container_output();
         io::MatFile in = ctx.read_container();
+        // The matrices are held twice while they are taken out of the container, then once
+        // for the whole solve; the factorisations and the Lanczos basis are checked by the
+        // solvers from their symbolic analyses (solve/sparse_cholesky, sparse_inertia, sym_modes).
+        const double matrices = solve::container_bytes(in);
+        const std::string advice = "use a coarser mesh (--size, --sectors) or fewer harmonics";
+        ctx.memory_budget().require({{"matrices read", matrices}, {"their copy", matrices}}, advice);
+        const MemoryBudget::Hold held = ctx.memory_budget().hold(matrices, "matrices");
         if (io::expect_kind_of(in, {"axi-matrices", "fe3d-matrices"}, ctx.input_name()) == "fe3d-matrices") {
             models::Fe3dMatrices m = models::get_fe3d_matrices(in);
             io::MatFile out = io::make_container("modes", "SI: Hz, m; X Cartesian (see fe3d-matrices)", ctx.provenance(), &in);

@@ -10,6 +10,7 @@
 #include "io/export_surface.hpp"
 #include "io/export_vtu.hpp"
 #include "io/file_extension.hpp"
+#include "solve/memory_estimates.hpp"
 
 #include <cerrno>
 #include <cmath>
@@ -114,12 +115,21 @@ int main(int argc, char** argv) {
 
         io::MatFile in = ctx.read_container();
         const std::string kind = io::expect_kind_of(in, {"modes", "campbell", "tracks"}, ctx.input_name());
-        const std::string model = in.has("model") ? in.text("model") : std::string();
+        // Every modes container names its model: one without it is cut short or foreign.
+        const std::string model = (kind == "modes" || in.has("model")) ? in.text("model") : std::string();
         if (a.given("sectors") && model != "axi")
             throw UsageError("--sectors applies to Model 3 (axi) containers; this one is model '" + model + "' with its own mesh");
         if (sel.track > 0 && !in.has("root_track"))
             throw DataError(ctx.input_name() + ": not a tracks file (a " + kind + "): run mactrack first");
+        const MemoryBudget::Hold held = ctx.memory_budget().hold(solve::container_bytes(in), "container read");
         analysis::ShapeSet s = analysis::shape_fields(in, sel);
+        {
+            // Per node and shape: the fields (complex displacement, 6 doubles) and their text
+            // (VTU: about 20 characters a value, re and im, built whole before writing).
+            const double values = 6.0 * static_cast<double>(s.shapes.size()) * static_cast<double>(s.mesh.num_nodes());
+            ctx.memory_budget().require({{"shape fields", 8 * values}, {"output text or buffers", 25 * values}},
+                                        "select fewer shapes (--modes) or a coarser mesh");
+        }
         if (ext == ".tsv" && s.shapes.size() != 1)
             throw UsageError("a .tsv surface holds one shape; " + std::to_string(s.shapes.size()) +
                              " selected: give --modes N (or a track of one root)");

@@ -61,10 +61,17 @@ int main(int argc, char** argv) {
         if (a.given("track")) sel.track = static_cast<int>(a.integer("track", 1, 1000000000));
         else sel.roots = cli::parse_int_list(a.str("roots"), "roots", 1, 1000000000);
         if (a.given("point")) sel.point = cli::parse_point_zrt(a.str("point"), "point");
+        if (!a.flag("tsv") && !a.flag("curves")) ctx.check_container_output();
         io::MatFile in = ctx.read_container();
         const std::string kind = io::expect_kind_of(in, {"campbell", "tracks"}, ctx.input_name());
         if (sel.track > 0 && kind != "tracks" && !in.has("root_track"))
             throw DataError(ctx.input_name() + ": not a tracks file (a " + kind + "): run mactrack first");
+        // A campbell container without its model is cut short: say so (the missing variable).
+        if (kind == "campbell" && !in.has("model")) (void)in.text("model");
+        // mactrack's tracks of a Model 3 diagram hold the pairing only, not the roots.
+        if (kind == "tracks" && !in.has("model"))
+            throw DataError(ctx.input_name() + ": these tracks hold no roots (a Model 3 tracks file has the pairing only); "
+                            "give orbits the campbell file with --roots");
         analysis::OrbitSet s = analysis::campbell_orbits(in, sel);
         ctx.detail(mesh::describe(s.point));
         ctx.detail(std::to_string(s.roots.size()) + " orbits, model " + s.model + ", " + s.frame + " frame");

@@ -8,6 +8,7 @@
 #include "mesh/section_mesh.hpp"
 
 #include <cerrno>
+#include <cmath>
 #include <cstring>
 #include <fstream>
 #include <iostream>
@@ -17,6 +18,9 @@
 namespace g = ew::geometry;
 
 namespace {
+
+// Peak memory of meshing per area / size^2 of section (see the estimate below).
+constexpr double kMesherBytesPerCell = 1500.0;
 
 std::string fmt(double v, const char* f = "%.4g") {
     char b[64];
@@ -31,9 +35,7 @@ g::Profile text_profile(ew::cli::Context& ctx, const g::ParseOptions& po, std::v
         if (isatty(STDIN_FILENO)) throw ew::UsageError("--profile -: stdin is a terminal; pipe a profile in");
         return g::parse_profile(std::cin, "stdin", po, &notes);
     }
-    std::ifstream in(path);
-    if (!in) throw ew::DataError("cannot open profile " + path + ": " + std::strerror(errno));
-    return g::parse_profile(in, path, po, &notes);
+    return g::parse_profile(*ew::cli::open_input_file(path, "profile "), path, po, &notes);
 }
 
 }  // namespace
@@ -74,9 +76,11 @@ int main(int argc, char** argv) {
         "\n"
         "  Meshing: CGAL constrained Delaunay refinement (min angle 20.7 deg, edges <= 2 x\n"
         "  --size), every triangle split into 3 quadrilaterals (all-quad, conforming); Q8 adds\n"
-        "  mid-side nodes. Curves are re-sampled at the mesh spacing (vertices on the curve). The\n"
-        "  default --size gives paper853 345 nodes (1035 DOF at 3 per node) with Q4, close to\n"
-        "  the paper's 1026-DOF section; with --order 2, 983 nodes.\n"
+        "  mid-side nodes. Curves are re-sampled at the mesh spacing (vertices on the curve). A\n"
+        "  section reaching the axis gets a strip of rectangles along it (up to 2 x --size high),\n"
+        "  so that elements touch the axis along whole edges; it must leave the axis by faces of\n"
+        "  constant z. The default --size gives paper853 345 nodes (1035 DOF at 3 per node) with\n"
+        "  Q4, close to the paper's 1026-DOF section; with --order 2, 983 nodes.\n"
         "  -v prints nodes, elements, DOF, min angle and min scaled Jacobian.";
     spec.options = {
         {"wheel", 0, "NAME", "built-in wheel (share/eulerwheel/wheels/NAME.wheel)", "paper853"},
@@ -110,6 +114,7 @@ int main(int argc, char** argv) {
         const double size = a.real("size", 0.05, 1000.0) * 1e-3;
         const long order = a.integer("order", 1, 2);
         const double spacing = std::min(size / 2, 2e-3);
+        ctx.check_container_output();
 
         std::vector<std::string> notes;
         g::Profile prof;
@@ -128,6 +133,17 @@ int main(int argc, char** argv) {
         }
         for (auto& n : notes) ctx.detail(n);
 
+        {
+            // The mesher splits each triangle of side about --size into three quadrilaterals:
+            // about 3.75 area / size^2 elements (measured at --size 1, 2, 4 on the paper's wheel),
+            // each costing CGAL's triangulation and the mesh: 1500 B per area / size^2 (the
+            // peak resident memory, bench/RESULTS-memory.md; Q8 half as much again).
+            const double cells = std::abs(prof.area()) / (size * size);
+            ctx.memory_budget().require(kMesherBytesPerCell * cells * (order == 2 ? 1.5 : 1.0),
+                                        "meshing the section (about " +
+                                            std::to_string(static_cast<long long>(3.75 * cells)) + " elements)",
+                                        "use a larger --size");
+        }
         g::MeshOptions mo;
         mo.size = size;
         mo.type = order == 2 ? ew::mesh::ElementType::Q8 : ew::mesh::ElementType::Q4;

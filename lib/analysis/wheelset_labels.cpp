@@ -1,0 +1,227 @@
+#include "analysis/wheelset_labels.hpp"
+
+#include "core/errors.hpp"
+#include "solve/sym_modes.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <numeric>
+#include <string>
+#include <utility>
+
+namespace ew::analysis {
+namespace {
+
+struct UnionFind {
+    std::vector<int> up;
+    explicit UnionFind(int n) : up(static_cast<size_t>(n)) { std::iota(up.begin(), up.end(), 0); }
+    int find(int a) {
+        while (up[a] != a) a = up[a] = up[up[a]];
+        return a;
+    }
+    void join(int a, int b) {
+        a = find(a), b = find(b);
+        if (a != b) up[std::max(a, b)] = std::min(a, b);
+    }
+};
+
+// Each node's neighbours through its elements (every pair of an element's nodes).
+std::vector<std::vector<int>> neighbours(const mesh::SectionMesh& m) {
+    std::vector<std::vector<int>> nb(static_cast<size_t>(m.num_nodes()));
+    for (int e = 0; e < m.num_elements(); ++e)
+        for (int i = 0; i < m.elements.cols(); ++i)
+            for (int j = 0; j < m.elements.cols(); ++j)
+                if (i != j) nb[m.elements(e, i)].push_back(m.elements(e, j));
+    for (auto& v : nb) {
+        std::sort(v.begin(), v.end());
+        v.erase(std::unique(v.begin(), v.end()), v.end());
+    }
+    return nb;
+}
+
+// Components of the nodes with r > level, joined along element edges.
+UnionFind components_above(const mesh::SectionMesh& m, const std::vector<std::vector<int>>& nb, double level) {
+    UnionFind uf(m.num_nodes());
+    for (int a = 0; a < m.num_nodes(); ++a)
+        if (m.nodes(a, 1) > level)
+            for (int b : nb[a])
+                if (m.nodes(b, 1) > level) uf.join(a, b);
+    return uf;
+}
+
+std::vector<int> mirror_map(const mesh::SectionMesh& m, double z_mid, double tol) {
+    const int n = m.num_nodes();
+    std::vector<int> order(static_cast<size_t>(n));
+    std::iota(order.begin(), order.end(), 0);
+    auto less = [&](int a, int b) {
+        return m.nodes(a, 0) != m.nodes(b, 0) ? m.nodes(a, 0) < m.nodes(b, 0) : m.nodes(a, 1) < m.nodes(b, 1);
+    };
+    std::sort(order.begin(), order.end(), less);
+    std::vector<int> mir(static_cast<size_t>(n), -1);
+    for (int a = 0; a < n; ++a) {
+        const double zt = 2 * z_mid - m.nodes(a, 0), rt = m.nodes(a, 1);
+        auto it = std::lower_bound(order.begin(), order.end(), zt - tol,
+                                   [&](int b, double z) { return m.nodes(b, 0) < z; });
+        for (; it != order.end() && m.nodes(*it, 0) <= zt + tol; ++it)
+            if (std::abs(m.nodes(*it, 1) - rt) <= tol) {
+                mir[a] = *it;
+                break;
+            }
+        if (mir[a] < 0)
+            throw DataError("wheelset mesh: node " + std::to_string(a + 1) + " has no mirror image about the mid-plane z = " +
+                            std::to_string(z_mid) + " m (the wheelset labels need the exactly symmetric mesh of profile2mesh --wheelset)");
+    }
+    return mir;
+}
+
+}  // namespace
+
+const char* to_string(Wheels w) {
+    switch (w) {
+        case Wheels::None: return "none";
+        case Wheels::Symmetric: return "symmetric";
+        case Wheels::Antisymmetric: return "antisymmetric";
+        case Wheels::Mixed: return "mixed";
+    }
+    return "?";
+}
+
+WheelsetParts wheelset_parts(const mesh::SectionMesh& m) {
+    if (!m.is_wheelset()) throw DataError("wheelset labels: the section mesh has no second wheel (contact_node_2)");
+    const int n = m.num_nodes();
+    const int c1 = m.contact_node, c2 = m.contact_node_2;
+    const double rmax = m.nodes.col(1).maxCoeff();
+    const double tol = 1e-9 * std::max(rmax, m.nodes.col(0).cwiseAbs().maxCoeff());
+    WheelsetParts p;
+    p.z_mid = 0.5 * (m.nodes(c1, 0) + m.nodes(c2, 0));
+    p.mirror = mirror_map(m, p.z_mid, tol);
+    const auto nb = neighbours(m);
+
+    // 1. Bottleneck: nodes added by decreasing r until the two contacts are joined.
+    std::vector<int> order(static_cast<size_t>(n));
+    std::iota(order.begin(), order.end(), 0);
+    std::stable_sort(order.begin(), order.end(), [&](int a, int b) { return m.nodes(a, 1) > m.nodes(b, 1); });
+    UnionFind uf(n);
+    std::vector<char> in(static_cast<size_t>(n), 0);
+    double level = -1;
+    for (int a : order) {
+        in[a] = 1;
+        for (int b : nb[a])
+            if (in[b]) uf.join(a, b);
+        if (in[c1] && in[c2] && uf.find(c1) == uf.find(c2)) {
+            level = m.nodes(a, 1);
+            break;
+        }
+    }
+    if (level < 0) throw DataError("wheelset mesh: the two wheels are not joined by the axle");
+    p.bottleneck_radius = level;
+
+    // 2-4. Each wheel with its seat's exposed ends above the bottleneck, then above its seat.
+    UnionFind comp = components_above(m, nb, level + tol);
+    p.part.assign(static_cast<size_t>(n), 0);
+    const int contact[2] = {c1, c2};
+    for (int k = 0; k < 2; ++k) {
+        const int root = comp.find(contact[k]);
+        double zlo = 1e300, zhi = -1e300;
+        for (int a = 0; a < n; ++a)
+            if (m.nodes(a, 1) > level + tol && comp.find(a) == root) zlo = std::min(zlo, m.nodes(a, 0)), zhi = std::max(zhi, m.nodes(a, 0));
+        double top_lo = 0, top_hi = 0;
+        for (int a = 0; a < n; ++a)
+            if (m.nodes(a, 1) > level + tol && comp.find(a) == root) {
+                if (std::abs(m.nodes(a, 0) - zlo) <= tol) top_lo = std::max(top_lo, m.nodes(a, 1));
+                if (std::abs(m.nodes(a, 0) - zhi) <= tol) top_hi = std::max(top_hi, m.nodes(a, 1));
+            }
+        const double rs = std::min(top_lo, top_hi);
+        if (!(rs < m.nodes(contact[k], 1) - tol))
+            throw DataError("wheelset mesh: cannot find wheel " + std::to_string(k + 1) + "'s seat (no seat step beside its hub)");
+        p.seat_radius[k] = rs;
+        int count = 0;
+        for (int a = 0; a < n; ++a)
+            if (m.nodes(a, 1) > rs + tol && comp.find(a) == root) p.part[a] = k + 1, ++count;
+        if (count == 0) throw DataError("wheelset mesh: wheel " + std::to_string(k + 1) + " has no node above its seat");
+    }
+    return p;
+}
+
+WheelsetShares wheelset_shares(const WheelsetParts& p, const mesh::SectionMesh& m, const Eigen::VectorXd& lumped,
+                               const Eigen::VectorXd& x, int h) {
+    const int n = m.num_nodes();
+    WheelsetShares s;
+    double e_total = 0, e_axle = 0, e_wheel[2] = {0, 0}, cross = 0;
+    for (int a = 0; a < n; ++a) {
+        const double w = lumped[a];
+        const double e = w * x.segment<3>(3 * a).squaredNorm();
+        e_total += e;
+        if (p.part[a] == 0) e_axle += e;
+        else e_wheel[p.part[a] - 1] += e;
+        if (p.part[a] == 1) {
+            const int b = p.mirror[a];
+            cross += w * (x[3 * a] * x[3 * b] + x[3 * a + 1] * x[3 * b + 1] - x[3 * a + 2] * x[3 * b + 2]);
+        }
+    }
+    s.axle = e_total > 0 ? e_axle / e_total : 0;
+    const double den = std::sqrt(e_wheel[0] * e_wheel[1]);
+    s.correlation = den > 0 ? std::clamp(cross / den, -1.0, 1.0) : 0;
+    s.wheels = s.correlation >= kParityCorrelation    ? Wheels::Symmetric
+               : s.correlation <= -kParityCorrelation ? Wheels::Antisymmetric
+                                                      : Wheels::Mixed;
+    // Rigid-body share: each wheel's field projected (lumped-mass inner product) on the
+    // rigid motions of this harmonic.
+    if (h <= 1 && e_wheel[0] + e_wheel[1] > 0) {
+        double rigid = 0;
+        for (int k = 1; k <= 2; ++k) {
+            auto motion = [&](int a, int j) -> Eigen::Vector3d {
+                const double z = m.nodes(a, 0), r = m.nodes(a, 1);
+                if (h == 0) return j == 0 ? Eigen::Vector3d(0, r, 0) : Eigen::Vector3d(0, 0, 1);
+                return j == 0 ? Eigen::Vector3d(1, 1, 0) : Eigen::Vector3d(z, z, -r);
+            };
+            Eigen::Matrix2d G = Eigen::Matrix2d::Zero();
+            Eigen::Vector2d g = Eigen::Vector2d::Zero();
+            for (int a = 0; a < n; ++a) {
+                if (p.part[a] != k) continue;
+                const Eigen::Vector3d u = x.segment<3>(3 * a);
+                for (int i = 0; i < 2; ++i) {
+                    g[i] += lumped[a] * motion(a, i).dot(u);
+                    for (int j = 0; j < 2; ++j) G(i, j) += lumped[a] * motion(a, i).dot(motion(a, j));
+                }
+            }
+            rigid += g.dot(G.ldlt().solve(g));
+        }
+        s.rigid_wheels = std::clamp(rigid / (e_wheel[0] + e_wheel[1]), 0.0, 1.0);
+    }
+    return s;
+}
+
+void split_mirror_clusters(const mesh::SectionMesh& mesh, const io::SparseReal& M, const Eigen::VectorXd& lambda,
+                           Eigen::MatrixXd& X, double rel_tol) {
+    if (!mesh.is_wheelset() || X.cols() < 2) return;
+    const std::vector<int> mir = mirror_map(mesh, 0.5 * (mesh.nodes(mesh.contact_node, 0) + mesh.nodes(mesh.contact_node_2, 0)),
+                                            1e-9 * std::max(mesh.nodes.col(1).maxCoeff(), mesh.nodes.col(0).cwiseAbs().maxCoeff()));
+    const Eigen::Index k = X.cols();
+    const double scale = std::max(1.0, lambda.cwiseAbs().maxCoeff());
+    for (Eigen::Index i = 0; i < k;) {
+        Eigen::Index j = i + 1;
+        while (j < k && std::abs(lambda[j] - lambda[i]) <= rel_tol * std::max(std::abs(lambda[i]), 1e-12 * scale)) ++j;
+        if (j - i >= 2) {
+            const Eigen::Index c = j - i;
+            Eigen::MatrixXd SX(X.rows(), c);
+            for (Eigen::Index q = 0; q < c; ++q)
+                for (size_t a = 0; a < mir.size(); ++a) {
+                    const Eigen::Index b = mir[a];
+                    SX(3 * a, q) = X(3 * b, i + q);
+                    SX(3 * a + 1, q) = X(3 * b + 1, i + q);
+                    SX(3 * a + 2, q) = -X(3 * b + 2, i + q);
+                }
+            Eigen::MatrixXd P = X.middleCols(i, c).transpose() * (M * SX);
+            P = (0.5 * (P + P.transpose())).eval();
+            Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> es(P);
+            // Ascending eigenvalues: reverse, symmetric (+1) first.
+            Eigen::MatrixXd V = es.eigenvectors().rowwise().reverse();
+            X.middleCols(i, c) = (X.middleCols(i, c) * V).eval();
+            for (Eigen::Index q = 0; q < c; ++q) solve::normalise_sign(X.col(i + q));
+        }
+        i = j;
+    }
+}
+
+}  // namespace ew::analysis

@@ -1,0 +1,297 @@
+// The wheelset's own mode families (analysis/wheelset_labels.hpp) on the built-in standard
+// wheelset, Model 3: the parts found from the mesh against the wheelset file, the labels of
+// its low modes, and the two frequencies that have textbook estimates (two-disk torsion,
+// a free stepped beam carrying two wheels).
+#include "analysis/axi_modes.hpp"
+#include "analysis/wheelset_labels.hpp"
+#include "core/errors.hpp"
+#include "core/paths.hpp"
+#include "core/units.hpp"
+#include "geometry/builtin_wheel.hpp"
+#include "geometry/wheelset.hpp"
+#include "models/axi_assembly.hpp"
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <fstream>
+#include <numbers>
+
+using namespace ew;
+using analysis::Family;
+using analysis::Wheels;
+
+namespace {
+
+constexpr double kPi = std::numbers::pi;
+
+geometry::WheelsetDimensions dims(const std::string& name) {
+    const std::string path = share_dir() + "/wheelsets/" + name + ".wheelset";
+    std::ifstream in(path);
+    return geometry::parse_wheelset(in, path);
+}
+
+geometry::WheelDimensions wheel_dims(const std::string& name) {
+    const std::string path = share_dir() + "/wheels/" + name + ".wheel";
+    std::ifstream in(path);
+    return geometry::parse_wheel(in, path);
+}
+
+mesh::SectionMesh wheelset_mesh(const std::string& name, double size) {
+    geometry::MeshOptions mo;
+    mo.size = size;
+    mo.type = mesh::ElementType::Q8;
+    return geometry::mesh_wheelset(geometry::builtin_wheelset(name, std::min(size / 2, 2e-3)), mo);
+}
+
+struct Bench {
+    models::AxiMatrices m;
+    analysis::AxiModes modes;
+};
+
+const Bench& bench() {
+    static const Bench b = [] {
+        Bench r;
+        r.m = models::assemble_axi(wheelset_mesh("standard", 30e-3), models::Material{}, {0, 1, 2}, models::Stiffening::Prestress,
+                                   models::Kinematics::Exact, 2);
+        r.modes = analysis::axi_modes(r.m, 1500.0, 2);
+        return r;
+    }();
+    return b;
+}
+
+std::vector<analysis::AxiMode> of(int h) {
+    std::vector<analysis::AxiMode> v;
+    for (const auto& md : bench().modes.modes)
+        if (md.h == h) v.push_back(md);
+    return v;
+}
+
+Eigen::VectorXd lumped(const models::AxiMatrices& m) {
+    Eigen::VectorXd ones = Eigen::VectorXd::Zero(m.M.rows());
+    for (Eigen::Index a = 0; a < ones.size() / 3; ++a) ones[3 * a] = 1;
+    Eigen::VectorXd l = m.M * ones, out(l.size() / 3);
+    for (Eigen::Index a = 0; a < out.size(); ++a) out[a] = l[3 * a];
+    return out;
+}
+
+void print_modes() {
+    for (const auto& md : bench().modes.modes)
+        std::printf("  h %d  %9.3f Hz  %-16s nc %d  wheels %-13s axle %.3f rigid %.3f corr %+.3f\n", md.h, md.freq_hz,
+                    analysis::to_string(md.label.family), md.label.nc, analysis::to_string(md.label.wheels), md.label.axle_share,
+                    md.label.rigid_wheels, md.label.wheel_correlation);
+}
+
+}  // namespace
+
+// The parts from the mesh alone agree with the file's dimensions: bottleneck = body radius,
+// seat = the wheels' hub bore, each wheel above its seat around its own contact point;
+// a brake disc belongs to the axle.
+TEST(WheelsetLabels, PartsFromTheGeometry) {
+    for (const std::string name : {"standard", "standard_discs"}) {
+        const auto d = dims(name);
+        const auto w = wheel_dims(d.wheel);
+        const mesh::SectionMesh m = wheelset_mesh(name, 40e-3);
+        const analysis::WheelsetParts p = analysis::wheelset_parts(m);
+        EXPECT_NEAR(p.z_mid, 0.0, 1e-12) << name;
+        EXPECT_NEAR(p.bottleneck_radius, d.axle.body_radius * 1e-3, 1e-9) << name;
+        int count[3] = {0, 0, 0};
+        for (int a = 0; a < m.num_nodes(); ++a) {
+            ++count[p.part[a]];
+            const double z = m.nodes(a, 0), r = m.nodes(a, 1);
+            // Wheel 1 spans its hub (z = back_to_back/2 + hub_z_min .. + hub_z_max) and rim.
+            const double zlo = 1e-3 * (d.back_to_back / 2 + std::min(w.hub_z_min, w.rim_z_min)),
+                         zhi = 1e-3 * (d.back_to_back / 2 + std::max(w.hub_z_max, w.rim_z_max));
+            const bool in_wheel1 = r > 1e-3 * w.hub_bore_radius + 1e-9 && z >= zlo - 1e-9 && z <= zhi + 1e-9;
+            const bool in_wheel2 = r > 1e-3 * w.hub_bore_radius + 1e-9 && -z >= zlo - 1e-9 && -z <= zhi + 1e-9;
+            EXPECT_EQ(p.part[a], in_wheel1 ? 1 : in_wheel2 ? 2 : 0) << name << " node " << a + 1 << " at (" << z << ", " << r << ")";
+            EXPECT_EQ(p.part[p.mirror[a]], p.part[a] == 0 ? 0 : 3 - p.part[a]) << name << " node " << a + 1;
+            EXPECT_NEAR(m.nodes(p.mirror[a], 0), -z, 1e-12);
+        }
+        for (int k = 0; k < 2; ++k) EXPECT_NEAR(p.seat_radius[k], d.axle.seat_radius * 1e-3, 1e-9) << name;
+        EXPECT_EQ(count[1], count[2]) << name;
+        EXPECT_GT(count[0], 0) << name;
+    }
+    // A single wheel is not a wheelset.
+    mesh::SectionMesh single = wheelset_mesh("standard", 60e-3);
+    single.contact_node_2 = -1;
+    EXPECT_THROW(analysis::wheelset_parts(single), DataError);
+}
+
+// Rigid-body modes: the rigid share of the wheels is 1 (this checks the real-form rigid
+// motions (1, 1, 0), (z, z, -r), (0, r, 0) of wheelset_shares against the solver's null space).
+TEST(WheelsetLabels, RigidModesAreRigidWheels) {
+    int rigid = 0;
+    for (const auto& md : bench().modes.modes)
+        if (md.label.family == Family::Rigid && md.h <= 1) {
+            ++rigid;
+            EXPECT_GT(md.label.rigid_wheels, 1 - 1e-6) << "h " << md.h << " " << md.freq_hz << " Hz";
+        }
+    EXPECT_EQ(rigid, 4);  // h = 0: turning, axial shift; h = 1: lateral shift, tilt
+}
+
+TEST(WheelsetLabels, AxleBendingIsTheFirstFlexibleH1Mode) {
+    print_modes();
+    const auto h1 = of(1);
+    const analysis::AxiMode* first = nullptr;
+    for (const auto& md : h1)
+        if (md.label.family != Family::Rigid) {
+            first = &md;
+            break;
+        }
+    ASSERT_NE(first, nullptr);
+    EXPECT_EQ(first->label.family, Family::AxleBending) << first->freq_hz << " Hz";
+    EXPECT_EQ(first->label.wheels, Wheels::Symmetric);  // both wheels tilt outwards: the mirror image
+    // Every h = 1 mode is labelled symmetric or antisymmetric, never mixed.
+    for (const auto& md : h1) EXPECT_NE(md.label.wheels, Wheels::Mixed) << md.freq_hz << " Hz";
+}
+
+// Two disks J on a shaft of torsional stiffness k_t = G J_p / L, turning against each other
+// (node at the mid-plane): f = sqrt(2 k_t / J) / 2 pi. J is the wheel part's polar inertia
+// from the mesh, L the axle between the two hubs' inner faces, J_p the body's.
+TEST(WheelsetLabels, AxleTorsionAgainstTwoDisks) {
+    const auto& b = bench();
+    const analysis::AxiMode* tors = nullptr;
+    for (const auto& md : of(0))
+        if (md.label.family == Family::AxleTorsion) {
+            tors = &md;
+            break;
+        }
+    ASSERT_NE(tors, nullptr);
+    EXPECT_EQ(tors->label.wheels, Wheels::Antisymmetric);
+    for (const auto& md : of(0))  // no lower circumferential elastic mode was left unnamed
+        if (md.freq_hz < tors->freq_hz) EXPECT_EQ(md.label.family, Family::Rigid);
+
+    const auto d = dims("standard");
+    const auto w = wheel_dims(d.wheel);
+    const analysis::WheelsetParts p = analysis::wheelset_parts(b.m.mesh);
+    const Eigen::VectorXd ml = lumped(b.m);
+    double J = 0;
+    for (int a = 0; a < b.m.mesh.num_nodes(); ++a)
+        if (p.part[a] == 1) J += ml[a] * b.m.mesh.nodes(a, 1) * b.m.mesh.nodes(a, 1);
+    const models::Material mat;
+    const double G = mat.E / (2 * (1 + mat.nu));
+    const double rb = d.axle.body_radius * 1e-3, Jp = kPi * std::pow(rb, 4) / 2;
+    const double L = 2e-3 * (d.back_to_back / 2 + w.hub_z_min);
+    const double f_est = std::sqrt(2 * G * Jp / L / J) / (2 * kPi);
+    std::printf("axle torsion: %.2f Hz, two-disk estimate %.2f Hz (J = %.2f kg m^2, L = %.3f m): %+.1f %%\n", tors->freq_hz, f_est,
+                J, L, 100 * (tors->freq_hz / f_est - 1));
+    EXPECT_NEAR(tors->freq_hz / f_est, 1.0, 0.15);
+}
+
+// The wheels' umbrella (h = 0, axial, nc = 0) modes: a symmetric and an antisymmetric one,
+// close together (the axle couples the wheels weakly through its axial stiffness).
+// First free-free bending frequency of the stepped axle (Euler-Bernoulli, cubic elements)
+// carrying each wheel as a rigid body (mass and diametral inertia about its centre of mass,
+// both from the mesh's wheel part). It neglects the hub's and web's flexibility and the
+// axle's shear, so it lies above Model 3.
+double beam_estimate(const geometry::WheelsetDimensions& d, const models::AxiMatrices& m, const analysis::WheelsetParts& p) {
+    const Eigen::VectorXd ml = lumped(m);
+    double mw = 0, zc = 0;
+    for (int a = 0; a < m.mesh.num_nodes(); ++a)
+        if (p.part[a] == 1) mw += ml[a], zc += ml[a] * m.mesh.nodes(a, 0);
+    zc /= mw;
+    double Id = 0;
+    for (int a = 0; a < m.mesh.num_nodes(); ++a)
+        if (p.part[a] == 1) {
+            const double r = m.mesh.nodes(a, 1), dz = m.mesh.nodes(a, 0) - zc;
+            Id += ml[a] * (r * r / 2 + dz * dz);
+        }
+    const auto& ax = d.axle;
+    const double half = ax.length / 2e3;
+    auto radius = [&](double z) {  // the axle's radius at |z| [m]
+        const double u = std::abs(z) * 1e3, out = ax.length / 2;
+        if (u > out - ax.journal_length) return ax.journal_radius * 1e-3;
+        if (u > out - ax.journal_length - ax.collar_length) return ax.collar_radius * 1e-3;
+        if (u > out - ax.journal_length - ax.collar_length - ax.seat_length) return ax.seat_radius * 1e-3;
+        return ax.body_radius * 1e-3;
+    };
+    const int ne = 436;  // 5 mm elements: every step of the axle on a node
+    const int n = 2 * (ne + 1);
+    Eigen::MatrixXd K = Eigen::MatrixXd::Zero(n, n), M = Eigen::MatrixXd::Zero(n, n);
+    const models::Material mat;
+    const double le = 2 * half / ne;
+    for (int e = 0; e < ne; ++e) {
+        const double z = -half + (e + 0.5) * le, r = radius(z);
+        const double A = kPi * r * r, I = kPi * std::pow(r, 4) / 4;
+        Eigen::Matrix4d k, mm;
+        const double l = le;
+        k << 12, 6 * l, -12, 6 * l, 6 * l, 4 * l * l, -6 * l, 2 * l * l, -12, -6 * l, 12, -6 * l, 6 * l, 2 * l * l, -6 * l, 4 * l * l;
+        mm << 156, 22 * l, 54, -13 * l, 22 * l, 4 * l * l, 13 * l, -3 * l * l, 54, 13 * l, 156, -22 * l, -13 * l, -3 * l * l, -22 * l,
+            4 * l * l;
+        K.block<4, 4>(2 * e, 2 * e) += mat.E * I / (l * l * l) * k;
+        M.block<4, 4>(2 * e, 2 * e) += mat.rho * A * l / 420 * mm;
+    }
+    for (double zw : {zc, -zc}) {
+        const int node = static_cast<int>(std::lround((zw + half) / le));
+        M(2 * node, 2 * node) += mw;
+        M(2 * node + 1, 2 * node + 1) += Id;
+    }
+    Eigen::GeneralizedSelfAdjointEigenSolver<Eigen::MatrixXd> es(K, M, Eigen::EigenvaluesOnly);
+    return std::sqrt(es.eigenvalues()[2]) / (2 * kPi);  // past the two rigid modes
+}
+
+TEST(WheelsetLabels, AxleBendingAgainstABeamWithTwoWheels) {
+    const auto& b = bench();
+    const analysis::AxiMode* first = nullptr;
+    for (const auto& md : of(1))
+        if (md.label.family != Family::Rigid) {
+            first = &md;
+            break;
+        }
+    ASSERT_NE(first, nullptr);
+    const double f_est = beam_estimate(dims("standard"), b.m, analysis::wheelset_parts(b.m.mesh));
+    std::printf("axle bending: %.2f Hz, beam + rigid wheels estimate %.2f Hz: %+.1f %%\n", first->freq_hz, f_est,
+                100 * (first->freq_hz / f_est - 1));
+    EXPECT_LT(first->freq_hz, f_est * 1.01);
+    EXPECT_GT(first->freq_hz, f_est * 0.8);
+}
+
+// The wheels' umbrella mode (h = 0, axial) comes twice: the wheels mirror images of each
+// other (symmetric) and moving the same way along the axle (antisymmetric, which the axle's
+// axial stiffness and the hub's rocking stiffen: measured 339 vs 521 Hz on the coarse mesh,
+// where the hub motion gives the second one a circle on the web). The two lowest axial
+// h = 0 modes must be one of each parity, since every mode of a mirror-symmetric solid is.
+TEST(WheelsetLabels, UmbrellaModesComeAsAPair) {
+    std::vector<analysis::AxiMode> umb;
+    for (const auto& md : of(0))
+        if (md.label.family == Family::Axial && umb.size() < 2) umb.push_back(md);
+    ASSERT_GE(umb.size(), 2u);
+    EXPECT_EQ(umb[0].label.nc, 0);
+    const bool one_each = (umb[0].label.wheels == Wheels::Symmetric && umb[1].label.wheels == Wheels::Antisymmetric) ||
+                          (umb[0].label.wheels == Wheels::Antisymmetric && umb[1].label.wheels == Wheels::Symmetric);
+    EXPECT_TRUE(one_each) << analysis::to_string(umb[0].label.wheels) << ", " << analysis::to_string(umb[1].label.wheels);
+    const double gap = std::abs(umb[1].freq_hz - umb[0].freq_hz);
+    std::printf("umbrella pair: %.2f Hz (%s), %.2f Hz (%s)\n", umb[0].freq_hz, analysis::to_string(umb[0].label.wheels),
+                umb[1].freq_hz, analysis::to_string(umb[1].label.wheels));
+    EXPECT_GT(gap, 1.0);  // resolved: not a degenerate pair
+}
+
+// h = 2: the axle hardly carries an ovalling wave from one wheel to the other, so every
+// wheel mode is a symmetric + antisymmetric pair at one frequency, split by axi_modes into
+// mirror-parity vectors.
+TEST(WheelsetLabels, H2WheelModesComeInParityPairs) {
+    const auto h2 = of(2);
+    ASSERT_GE(h2.size(), 2u);
+    ASSERT_EQ(h2.size() % 2, 0u);
+    for (size_t i = 0; i + 1 < h2.size(); i += 2) {
+        EXPECT_NEAR(h2[i + 1].freq_hz / h2[i].freq_hz, 1.0, 1e-6);
+        EXPECT_EQ(h2[i].label.wheels, Wheels::Symmetric) << h2[i].freq_hz << " Hz";
+        EXPECT_EQ(h2[i + 1].label.wheels, Wheels::Antisymmetric) << h2[i + 1].freq_hz << " Hz";
+        EXPECT_EQ(h2[i].label.family, h2[i + 1].label.family);
+        EXPECT_EQ(h2[i].label.nc, h2[i + 1].label.nc);
+        EXPECT_NE(h2[i].label.family, Family::AxleBending);
+        EXPECT_NE(h2[i].label.family, Family::AxleTorsion);
+    }
+}
+
+TEST(WheelsetLabels, FamilyNamesRoundTrip) {
+    for (int c = 0; c <= analysis::kFamilyCodeMax; ++c)
+        EXPECT_EQ(static_cast<int>(analysis::parse_family(analysis::to_string(static_cast<Family>(c)))), c);
+    EXPECT_EQ(analysis::parse_family("axle-bending"), Family::AxleBending);
+    EXPECT_EQ(analysis::parse_family("axle-torsion"), Family::AxleTorsion);
+    EXPECT_THROW(analysis::parse_family("axle"), DataError);
+    EXPECT_STREQ(analysis::family_names(false), "rigid,axial,radial,circumferential");
+}
