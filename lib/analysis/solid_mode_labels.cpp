@@ -236,7 +236,7 @@ SolidModeLabel SolidModeLabeller::label(const Eigen::VectorXd& xr, const Eigen::
         for (int c = 0; c < 3; ++c) b2 += I.weight[s] * V[3 * s + c] * V[3 * s + c];
     const cd turn = std::abs(b2) > 0 ? std::polar(1.0, -0.5 * std::arg(b2)) : cd(1.0);
     const Eigen::VectorXd v = (turn * V).real() / N;
-    out.label = label_axi_mode(I.section, I.M, v, freq_hz, rigid_hz);
+    out.label = label_axi_mode(I.section, I.M, v, freq_hz, rigid_hz, std::abs(out.h));
     return out;
 }
 

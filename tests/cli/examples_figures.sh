@@ -18,10 +18,11 @@ command -v gnuplot > /dev/null || { echo "FAIL: no gnuplot"; exit 1; }
 
 N=40
 MK=(make -f "$EW_SRC/Makefile.examples" R=r SHARE="$EW_SRC/share/eulerwheel" SECTION='--size 35' SECTORS=24
-    SPEEDS=0:300:50 VEER_SPEEDS=0:1000:25 ZOOM_N=$N)
+    SPEEDS=0:300:50 VEER_SPEEDS=0:1000:25 ZOOM_N=$N WHEELSET_SECTION='--wheelset standard --size 60' WHEELSET_SPEEDS=0:350:175)
 "${MK[@]}" -j2 > make.out 2>&1 || { fail "make (the whole study)"; tail -n 15 make.out; finish; }
 
-for f in campbell coupling fig3 fig3-b fig3-c fig3-d fig3-e fig3-f fig5 fig6 fig7 fig8 frf-model3 frf-model3-zoom frf-model2 frf-model2-zoom; do
+for f in campbell coupling fig3 fig3-b fig3-c fig3-d fig3-e fig3-f fig5 fig6 fig7 fig8 frf-model3 frf-model3-zoom frf-model2 frf-model2-zoom \
+    wheelset-campbell wheelset-frf-contact wheelset-frf-contact2 wheelset-frf-cross; do
     [ "$(head -c 4 r/$f.png 2> /dev/null | tail -c 3)" = PNG ] && pass || fail "r/$f.png is not a PNG"
 done
 [ -s r/modes.vtu ] && grep -q '<VTKFile' r/modes.vtu && pass || fail "r/modes.vtu is not a VTK file"

@@ -97,4 +97,29 @@ if [ -x "$INST/profile2mesh" ] && [ -x "$INST/assemble" ]; then
 else
     note "no $INST: single-wheel byte comparison skipped"
 fi
+# Receptances at the two contact points (frf --point contact|contact2). The wheelset is its
+# own mirror image: the point receptances of the two wheels are equal, the radial-axial
+# coupling (rz) changes sign with the axial direction; at rest the cross receptance from one
+# rail to the other is reciprocal (Maxwell: H_rr(2 <- 1) = H_rr(1 <- 2)).
+assemble --harmonics 0:3 -i ws.mat -o ws.axi.mat 2> err.txt || fail "assemble ws.axi.mat: $(cat err.txt)"
+F=100,400,900
+frf --freq $F --tsv -i ws.axi.mat -o c1.tsv 2> err.txt && frf --point contact2 --freq $F --tsv -i ws.axi.mat -o c2.tsv 2>> err.txt &&
+  frf --point contact2 --force-point contact --freq $F --tsv -i ws.axi.mat -o c21.tsv 2>> err.txt &&
+  frf --point contact --force-point contact2 --freq $F --tsv -i ws.axi.mat -o c12.tsv 2>> err.txt && pass ||
+  fail "frf at the two contacts: $(cat err.txt)"
+# Columns: freq, then mag phase re im of rr rt rz tr tt tz zr zt zz.
+paste c1.tsv c2.tsv | awk -F'\t' 'NR > 1 { n = NF / 2
+    if (abs($2 - $(n + 2)) > 1e-9 * $2 || abs($34 - $(n + 34)) > 1e-9 * $34) bad = bad " point@" $1
+    if (abs($12 + $(n + 12)) > 1e-9 * abs($12) || $12 == 0) bad = bad " rz@" $1 }
+  function abs(x) { return x < 0 ? -x : x } END { if (bad != "") { print bad; exit 1 } }' > cmp.txt && pass ||
+  fail "the two wheels' point receptances are not mirror images:$(cat cmp.txt)"
+paste c21.tsv c12.tsv | awk -F'\t' 'NR > 1 { n = NF / 2
+    if (abs($4 - $(n + 4)) > 1e-8 * abs($4) || $4 == 0) bad = bad " rr@" $1 }
+  function abs(x) { return x < 0 ? -x : x } END { if (bad != "") { print bad; exit 1 } }' > cmp.txt && pass ||
+  fail "cross receptance between the contacts not reciprocal:$(cat cmp.txt)"
+frf --point contact2 --freq 100 --tsv -i ws.axi.mat > /dev/null 2>&1 && pass || fail "frf --point contact2 on a wheelset"
+profile2mesh --size 60 2> /dev/null | assemble --harmonics 0:1 -o one.axi.mat 2> /dev/null
+frf --point contact2 --freq 100 --tsv -i one.axi.mat > /dev/null 2> err.txt; rc=$?
+[ $rc = 2 ] && grep -q "single wheel" err.txt && pass || fail "frf --point contact2 on a single wheel: rc $rc $(cat err.txt)"
+
 finish

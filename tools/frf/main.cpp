@@ -5,6 +5,7 @@
 #include "core/memory.hpp"
 #include "core/units.hpp"
 #include "io/container.hpp"
+#include "mesh/section_mesh.hpp"
 #include "response/frf.hpp"
 #include "solve/memory_estimates.hpp"
 
@@ -19,6 +20,19 @@ namespace {
 // (bench/RESULTS-memory.md): complex values and indices of L and U, and UMFPACK's frontal
 // work space.
 constexpr double kLuBytesPerCholeskyNonzero = 88.0;
+
+// --point / --force-point: z,r,theta, or by name the nominal contact point of the wheel
+// (`contact`) or of a wheelset's second wheel (`contact2`), at theta = 0 (the rail's side).
+std::optional<Eigen::Vector3d> point_option(const cli::Args& a, const std::string& option, const io::MatFile& in,
+                                            const std::string& kind) {
+    if (!a.given(option)) return std::nullopt;
+    const std::string text = a.str(option);
+    if (text != "contact" && text != "contact2") return cli::parse_point_zrt(text, option);
+    const mesh::SectionMesh sec = mesh::get_section_mesh(in, kind == "axi-matrices" ? "mesh_" : "mesh_section_");
+    const int node = text == "contact" ? sec.contact_node : sec.contact_node_2;
+    if (node < 0) throw UsageError("--" + option + " contact2: the mesh is a single wheel (no second contact point)");
+    return Eigen::Vector3d(sec.nodes(node, 0), sec.nodes(node, 1), 0.0);
+}
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -59,8 +73,8 @@ int main(int argc, char** argv) {
         {"ppd", 0, "N", "points per decade of the logarithmic grid", "200"},
         {"per-bandwidth", 0, "N", "points per half-power bandwidth near a resonance (0: no refinement)", "4"},
         {"freq", 0, "LIST", "exactly these frequencies [Hz]: 100,250 or 100:5000:10 (instead of the grid)", ""},
-        {"point", 0, "z,r,theta", "response point fixed in space [m, m, deg]", "the nominal contact point"},
-        {"force-point", 0, "z,r,theta", "force point [m, m, deg] (cross receptances)", "the response point"},
+        {"point", 0, "z,r,theta", "response point fixed in space [m, m, deg], or contact | contact2 (a wheelset's second wheel)", "the nominal contact point"},
+        {"force-point", 0, "z,r,theta", "force point [m, m, deg] or contact | contact2 (cross receptances)", "the response point"},
         {"damping", 0, "KIND", "modal | hysteretic | viscous | none", "modal"},
         {"eta", 0, "X", "hysteretic loss factor", ""},
         {"beta", 0, "S", "viscous coefficient [s]", ""},
@@ -111,13 +125,15 @@ int main(int argc, char** argv) {
             fs.grid.per_decade = static_cast<int>(a.integer("ppd", 1, 100000));
             fs.grid.per_bandwidth = static_cast<int>(a.integer("per-bandwidth", 0, 1000));
         }
-        if (a.given("point")) fs.point = cli::parse_point_zrt(a.str("point"), "point");
-        if (a.given("force-point")) fs.force_point = cli::parse_point_zrt(a.str("force-point"), "force-point");
+        for (const char* o : {"point", "force-point"})  // checked before the input is read
+            if (a.given(o) && a.str(o) != "contact" && a.str(o) != "contact2") cli::parse_point_zrt(a.str(o), o);
         fs.threads = ctx.threads();
 
         if (!a.flag("tsv")) ctx.check_container_output();
         io::MatFile in = ctx.read_container();
         const std::string kind = io::expect_kind_of(in, {"axi-matrices", "fe3d-matrices", "modal-matrices"}, ctx.input_name());
+        fs.point = point_option(a, "point", in, kind);
+        fs.force_point = point_option(a, "force-point", in, kind);
         const double matrices = solve::container_bytes(in);
         const std::string advice = "use a coarser mesh (--size, --sectors) or Model 2 (assemble --model modal)";
         ctx.memory_budget().require({{"matrices read", matrices}, {"their copy", matrices}}, advice);
