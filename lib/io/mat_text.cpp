@@ -331,13 +331,14 @@ public:
             } else if (cls == "sparse" || cls == "sparse-complex") {
                 if (h.size() != 5 || h[3] != "nnz") fail("expected 'NAME sparse RxC nnz N'");
                 long long nnz = integer(h[4], 0, kMax);
-                // Compressed columns store a start per column, whatever nnz is: refuse a column
-                // count whose pointers alone would take more than 64 MiB (a 1-line header
-                // could otherwise allocate 8 GiB); the paper-size 3-D model has 136,620.
-                constexpr long long kMaxSparseCols = 1LL << 24;
-                if (cols > kMaxSparseCols)
-                    fail(name + ": sparse matrix with " + std::to_string(cols) + " columns (at most " +
-                         std::to_string(kMaxSparseCols) + " are read)");
+                // Compressed columns store a start per column, and building them from triplets
+                // a start per row too, whatever nnz is: refuse dimensions whose pointers alone
+                // would take more than 64 MiB (a 1-line header could otherwise allocate 8 GiB);
+                // the paper-size 3-D model has 136,620.
+                constexpr long long kMaxSparseDim = 1LL << 24;
+                if (rows > kMaxSparseDim || cols > kMaxSparseDim)
+                    fail(name + ": sparse matrix of " + std::to_string(rows) + "x" + std::to_string(cols) +
+                         " (at most " + std::to_string(kMaxSparseDim) + " rows and columns are read)");
                 std::vector<Eigen::Triplet<double>> tr;
                 std::vector<Eigen::Triplet<cdouble>> tz;
                 long long prev_i = -1, prev_j = -1;
