@@ -33,12 +33,13 @@ AxiModes axi_modes(const models::AxiMatrices& m, double fmax_hz, int threads, in
         }
         // A wheelset's coincident modes (its two wheels' h >= 2 modes) as mirror-parity pairs.
         split_mirror_clusters(m.mesh, m.M, sm.lambda, sm.X);
+        const AxiModeLabeller label(m.mesh, m.M);
         for (Eigen::Index k = 0; k < sm.lambda.size(); ++k) {
             AxiMode md;
             md.h = h;
             md.freq_hz = units::rad_to_hz(std::sqrt(std::max(0.0, sm.lambda[k])));
             md.x = sm.X.col(k);
-            md.label = label_axi_mode(m.mesh, m.M, md.x, md.freq_hz, kRigidHz, h);
+            md.label = label(md.x, md.freq_hz, kRigidHz, h);
             per[i].push_back(std::move(md));
         }
         progress.step();

@@ -1,6 +1,7 @@
 #include "analysis/campbell.hpp"
 
 #include "analysis/axi_modes.hpp"
+#include "analysis/wheelset_labels.hpp"
 #include "core/errors.hpp"
 #include "core/parallel.hpp"
 #include "core/progress.hpp"
@@ -10,6 +11,7 @@
 #include "solve/gyro_qep.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <memory>
 
 namespace ew::analysis {
@@ -37,6 +39,55 @@ FrameMatrices frame_matrices(const models::AxiMatrices& m, int h, Frame frame) {
     f.Gs = -m.SC;
     f.Ks = (m.stiffening == models::Stiffening::Prestress) ? io::SparseReal(b.Kg - m.Mj) : io::SparseReal(-m.Mj);
     return f;
+}
+
+// Harmonic 0 is its own conjugate: its roots come in pairs omega, -omega that are the same
+// standing mode (the real form's mirror V_t -> -V_t maps one to the other). Keeps Re omega > 0,
+// every purely imaginary root (a divergence's growing and decaying motions are two
+// motions, not one), and half of the zero roots. `roots` is sorted by Re omega.
+void keep_one_of_each_pair(std::vector<solve::GyroRoot>& roots) {
+    size_t zeros = 0;
+    for (const auto& r : roots) zeros += r.omega == 0.0 ? 1 : 0;
+    std::vector<solve::GyroRoot> kept;
+    size_t zeros_kept = 0;
+    for (auto& r : roots) {
+        // Purely imaginary to round-off: the pair's real parts come out as +-1e-12.
+        const bool imaginary = r.omega.imag() != 0 && std::abs(r.omega.real()) <= 1e-9 * std::abs(r.omega.imag());
+        const bool keep = imaginary ? true : r.omega != 0.0 ? r.omega.real() > 0 : 2 * zeros_kept++ < zeros;
+        if (keep) kept.push_back(std::move(r));
+    }
+    roots = std::move(kept);
+}
+
+// A wheelset's roots that coincide (its two wheels' modes, split by about 1e-10: below what
+// the solver resolves) are any mix of the mirror-symmetric and antisymmetric shapes; each
+// such cluster of real roots is M-orthonormalised and turned into parity shapes, as the
+// modes at rest are (split_mirror_clusters), so that the wheels' parity is a label and
+// not chance. Nothing happens for a single wheel.
+void mirror_parity(const models::AxiMatrices& m, std::vector<solve::GyroRoot>& roots) {
+    if (!m.mesh.is_wheelset()) return;
+    for (size_t i = 0; i < roots.size();) {
+        size_t j = i + 1;
+        const double w = roots[i].omega.real();
+        while (j < roots.size() && roots[j].omega.imag() == 0 && roots[i].omega.imag() == 0 &&
+               std::abs(roots[j].omega.real() - w) <= 1e-8 * std::max(std::abs(w), 1.0))
+            ++j;
+        if (j - i >= 2) {
+            const auto c = static_cast<Eigen::Index>(j - i);
+            Eigen::MatrixXd X(roots[i].x.size(), c);
+            for (Eigen::Index q = 0; q < c; ++q) X.col(q) = roots[i + static_cast<size_t>(q)].x;
+            // M-orthonormal (Cholesky of the Gram matrix): any basis of a degenerate root's
+            // space is one of its modes.
+            const Eigen::MatrixXd gram = X.transpose() * (m.M * X);
+            Eigen::LLT<Eigen::MatrixXd> llt(gram);
+            if (llt.info() == Eigen::Success) {
+                X = llt.matrixU().solve<Eigen::OnTheRight>(X);
+                split_mirror_clusters(m.mesh, m.M, Eigen::VectorXd::Constant(c, w), X);
+                for (Eigen::Index q = 0; q < c; ++q) roots[i + static_cast<size_t>(q)].x = X.col(q);
+            }
+        }
+        i = j;
+    }
 }
 
 }  // namespace
@@ -81,7 +132,9 @@ CampbellResult campbell_axi(const models::AxiMatrices& m, const CampbellSpec& sp
     if (!spec.full_solver) {
         Progress bases("campbell: harmonic bases", nh);
         parallel_for(nh, spec.threads, [&](int i, int) {
-            solvers[i] = std::make_unique<solve::GyroscopicSolver>(gm[i], opt);
+            solve::GyroOptions oh = opt;
+            oh.mirrored = hs[i] == 0;
+            solvers[i] = std::make_unique<solve::GyroscopicSolver>(gm[i], oh);
             bases.step();
         });
     }
@@ -100,6 +153,7 @@ CampbellResult campbell_axi(const models::AxiMatrices& m, const CampbellSpec& sp
     });
     sweep.finish();
 
+    const AxiModeLabeller label(m.mesh, m.M);
     CampbellResult out = empty_campbell(spec);
     for (int s = 0; s < ns; ++s)
         for (int i = 0; i < nh; ++i) {
@@ -110,22 +164,22 @@ CampbellResult campbell_axi(const models::AxiMatrices& m, const CampbellSpec& sp
             out.full_solver_points += g.used_full_solver ? 1 : 0;
             out.refined_roots += g.refined;
             std::vector<solve::GyroRoot>& roots = g.roots;
-            // Harmonic 0 is its own conjugate: its roots come in +-omega pairs that are the
-            // same standing mode; keep the upper half.
-            size_t first = (h == 0) ? roots.size() / 2 : 0;
-            for (size_t k = first; k < roots.size(); ++k) {
+            if (h == 0) keep_one_of_each_pair(roots);
+            if (!ax[i].trivial)
+                for (size_t k = 0; k < roots.size(); ++k) {
+                    roots[k].x = ax[i].T * roots[k].x;
+                    solve::normalise_sign(roots[k].x);
+                }
+            mirror_parity(m, roots);
+            for (size_t k = 0; k < roots.size(); ++k) {
                 CampbellRoot r;
                 r.speed = s;
                 r.h = h;
                 r.omega = roots[k].omega;
                 r.error_hz = units::rad_to_hz(roots[k].error_estimate);
                 double f = r.freq_hz();
-                if (!ax[i].trivial) {
-                    roots[k].x = ax[i].T * roots[k].x;
-                    solve::normalise_sign(roots[k].x);
-                }
                 r.direction = (h == 0 || f < kRigidHz) ? kStanding : (r.omega.real() > 0 ? kForward : kBackward);
-                r.label = label_axi_mode(m.mesh, m.M, roots[k].x, f, kRigidHz, h);
+                r.label = label(roots[k].x, f, kRigidHz, h);
                 if (spec.keep_vectors) r.x = std::move(roots[k].x);
                 out.roots.push_back(std::move(r));
             }

@@ -5,8 +5,10 @@
 #include "analysis/campbell.hpp"
 #include "analysis/mac.hpp"
 #include "core/errors.hpp"
+#include "io/checked_read.hpp"
 #include "core/units.hpp"
 
+#include <cmath>
 #include <cstdio>
 #include <sstream>
 
@@ -90,20 +92,21 @@ void put_campbell(io::MatFile& f, const CampbellResult& r, const models::AxiMatr
 
 CampbellResult get_campbell(const io::MatFile& f) {
     CampbellResult r;
-    const std::string model = f.has("model") ? f.text("model") : std::string("axi");
+    const std::string model = f.text("model");
     if (model != "axi" && model != "modal" && model != "fe3d")
         throw DataError("campbell container of unknown model '" + model + "'");
     std::string frame = f.text("frame");
     if (frame != "fixed" && frame != "rotating") throw DataError("campbell: unknown frame '" + frame + "'");
     r.frame = frame == "fixed" ? Frame::Fixed : Frame::Rotating;
     r.fmax_hz = f.scalar("fmax_hz");
-    r.speed_kmh = to_vector(f.dense("speed_kmh"));
-    r.Omega = to_vector(f.dense("Omega"));
+    if (!(r.fmax_hz > 0) || !std::isfinite(r.fmax_hz)) throw DataError("campbell: fmax_hz must be a positive number");
+    r.speed_kmh = to_vector(io::finite_dense(f, "speed_kmh"));
+    r.Omega = to_vector(io::finite_dense(f, "Omega"));
     if (r.speed_kmh.size() != r.Omega.size()) throw DataError("campbell: speed_kmh and Omega differ in length");
     io::IntArray sp = f.ints("root_speed"), h = f.ints("root_h"), dir = f.ints("root_direction"), nc = f.ints("root_nc"),
                  fam = f.ints("root_family");
-    const Eigen::MatrixXd& om = f.dense("root_omega");
-    const Eigen::MatrixXd& gr = f.dense("root_growth");
+    const Eigen::MatrixXd& om = io::finite_dense(f, "root_omega");
+    const Eigen::MatrixXd& gr = io::finite_dense(f, "root_growth");
     const Eigen::MatrixXd& err = f.dense("root_error_hz");
     const size_t R = sp.data.size();
     for (auto* a : {&h.data, &dir.data, &nc.data, &fam.data})
@@ -115,15 +118,21 @@ CampbellResult get_campbell(const io::MatFile& f) {
         wh = f.ints("root_wheels");
         if (wh.data.size() != R) throw DataError("campbell: root arrays differ in length");
     }
-    const Eigen::MatrixXd* X = f.has("X") ? &f.dense("X") : nullptr;
+    const Eigen::MatrixXd* X = f.has("X") ? &io::finite_dense(f, "X") : nullptr;
     if (X && static_cast<size_t>(X->cols()) != R) throw DataError("campbell: X has a column count different from the roots");
-    const Eigen::MatrixXd* Xi = f.has("Xi") ? &f.dense("Xi") : nullptr;
+    const Eigen::MatrixXd* Xi = f.has("Xi") ? &io::finite_dense(f, "Xi") : nullptr;
     if (Xi && (!X || Xi->rows() != X->rows() || Xi->cols() != X->cols()))
         throw DataError("campbell: Xi does not match X in size");
     for (size_t k = 0; k < R; ++k) {
         CampbellRoot c;
         if (sp.data[k] < 1 || sp.data[k] > static_cast<std::int64_t>(r.Omega.size()))
             throw DataError("campbell: root " + std::to_string(k + 1) + " has speed index out of range");
+        if (h.data[k] < 0 || h.data[k] > kMaxHarmonic)
+            throw DataError("campbell: root " + std::to_string(k + 1) + " has harmonic " + std::to_string(h.data[k]) +
+                            " (expected 0.." + std::to_string(kMaxHarmonic) + ")");
+        // An error bound may be infinite (no estimate), never NaN or negative.
+        if (!(err(static_cast<Eigen::Index>(k)) >= 0))
+            throw DataError("campbell: root " + std::to_string(k + 1) + " has error_hz " + std::to_string(err(static_cast<Eigen::Index>(k))));
         if (!is_family_code(fam.data[k]) || dir.data[k] < -1 || dir.data[k] > 1 ||
             (!wh.data.empty() && (wh.data[k] < 0 || wh.data[k] > static_cast<int>(Wheels::Mixed))))
             throw DataError("campbell: root " + std::to_string(k + 1) + " has an invalid label");

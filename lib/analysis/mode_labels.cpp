@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <memory>
 #include <vector>
 
 namespace ew::analysis {
@@ -30,12 +31,37 @@ const char* family_names(bool wheelset) {
     return wheelset ? "rigid,axial,radial,circumferential,axle-bending,axle-torsion" : "rigid,axial,radial,circumferential";
 }
 
-ModeLabel label_axi_mode(const mesh::SectionMesh& mesh, const io::SparseReal& M, const Eigen::VectorXd& x,
-                         double freq_hz, double rigid_hz, int h) {
+AxiModeLabeller::AxiModeLabeller(const mesh::SectionMesh& mesh, const io::SparseReal& M) : mesh_(mesh), M_(M) {
     const int n = mesh.num_nodes();
+    // Lumped nodal masses (row sums of one component block) weight the band means.
+    Eigen::VectorXd ones = Eigen::VectorXd::Zero(3 * n);
+    for (int a = 0; a < n; ++a) ones[3 * a] = 1.0;
+    const Eigen::VectorXd lumped = M * ones;
+    lumped_.resize(n);
+    for (int a = 0; a < n; ++a) lumped_[a] = lumped[3 * a];
+    // A wheelset's nodal circles are wheel 1's (counted over its nodes only).
+    counted_.assign(static_cast<size_t>(n), 1);
+    if (mesh.is_wheelset()) {
+        parts_ = std::make_unique<WheelsetParts>(wheelset_parts(mesh));
+        for (int a = 0; a < n; ++a) counted_[a] = parts_->part[a] == 1;
+    }
+    double rmin = 1e300, rmax = -1e300;
+    for (int a = 0; a < n; ++a)
+        if (counted_[a]) rmin = std::min(rmin, mesh.nodes(a, 1)), rmax = std::max(rmax, mesh.nodes(a, 1));
+    band_.assign(static_cast<size_t>(n), 0);
+    for (int a = 0; a < n; ++a) {
+        double t = (rmax > rmin) ? (mesh.nodes(a, 1) - rmin) / (rmax - rmin) : 0.0;
+        band_[a] = std::min(kBands - 1, static_cast<int>(t * kBands));
+    }
+}
+
+AxiModeLabeller::~AxiModeLabeller() = default;
+
+ModeLabel AxiModeLabeller::operator()(const Eigen::VectorXd& x, double freq_hz, double rigid_hz, int h) const {
+    const int n = mesh_.num_nodes();
     ModeLabel lab;
     // M = m_ab (x) I3, so the kinetic energy splits exactly by component.
-    Eigen::VectorXd Mx = M * x;
+    Eigen::VectorXd Mx = M_ * x;
     double e[3] = {0, 0, 0};
     for (int a = 0; a < n; ++a)
         for (int c = 0; c < 3; ++c) e[c] += x[3 * a + c] * Mx[3 * a + c];
@@ -52,18 +78,8 @@ ModeLabel label_axi_mode(const mesh::SectionMesh& mesh, const io::SparseReal& M,
                  : dom == 0                   ? Family::Radial
                  : dom == 1                   ? Family::Circumferential
                                               : Family::Axial;
-
-    // Lumped nodal masses (row sums of one component block) weight the band means.
-    Eigen::VectorXd ones = Eigen::VectorXd::Zero(3 * n);
-    for (int a = 0; a < n; ++a) ones[3 * a] = 1.0;
-    Eigen::VectorXd lumped = M * ones;
-    // A wheelset's nodal circles are wheel 1's (counted over its nodes only).
-    std::vector<char> counted(static_cast<size_t>(n), 1);
-    if (mesh.is_wheelset()) {
-        const WheelsetParts parts = wheelset_parts(mesh);
-        Eigen::VectorXd lumped_nodes(n);
-        for (int a = 0; a < n; ++a) lumped_nodes[a] = lumped[3 * a];
-        const WheelsetShares ws = wheelset_shares(parts, mesh, lumped_nodes, x, h);
+    if (parts_) {
+        const WheelsetShares ws = wheelset_shares(*parts_, mesh_, lumped_, x, h);
         lab.wheels = ws.wheels;
         lab.axle_share = ws.axle;
         lab.rigid_wheels = ws.rigid_wheels;
@@ -73,24 +89,18 @@ ModeLabel label_axi_mode(const mesh::SectionMesh& mesh, const io::SparseReal& M,
             if (h == 1) lab.family = Family::AxleBending;
             if (h == 0 && lab.family == Family::Circumferential) lab.family = Family::AxleTorsion;
         }
-        for (int a = 0; a < n; ++a) counted[a] = parts.part[a] == 1;
     }
-    double rmin = 1e300, rmax = -1e300;
-    for (int a = 0; a < n; ++a)
-        if (counted[a]) rmin = std::min(rmin, mesh.nodes(a, 1)), rmax = std::max(rmax, mesh.nodes(a, 1));
-    const int bands = 24;
-    std::vector<double> num(bands, 0.0), den(bands, 0.0);
+    std::vector<double> num(kBands, 0.0), den(kBands, 0.0);
     for (int a = 0; a < n; ++a) {
-        if (!counted[a]) continue;
-        double t = (rmax > rmin) ? (mesh.nodes(a, 1) - rmin) / (rmax - rmin) : 0.0;
-        int b = std::min(bands - 1, static_cast<int>(t * bands));
-        double w = lumped[3 * a];
+        if (!counted_[a]) continue;
+        const int b = band_[a];
+        const double w = lumped_[a];
         num[b] += w * x[3 * a + dom];
         den[b] += w;
     }
     std::vector<double> mean;
     double amax = 0;
-    for (int b = 0; b < bands; ++b)
+    for (int b = 0; b < kBands; ++b)
         if (den[b] > 0) {
             mean.push_back(num[b] / den[b]);
             amax = std::max(amax, std::abs(mean.back()));
@@ -103,6 +113,11 @@ ModeLabel label_axi_mode(const mesh::SectionMesh& mesh, const io::SparseReal& M,
         sign = s;
     }
     return lab;
+}
+
+ModeLabel label_axi_mode(const mesh::SectionMesh& mesh, const io::SparseReal& M, const Eigen::VectorXd& x,
+                         double freq_hz, double rigid_hz, int h) {
+    return AxiModeLabeller(mesh, M)(x, freq_hz, rigid_hz, h);
 }
 
 void put_mode_table(io::MatFile& f, const std::vector<ModeTableRow>& rows) {

@@ -8,6 +8,7 @@
 #include "mesh/section_mesh.hpp"
 
 #include <Eigen/Dense>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -19,6 +20,9 @@ const char* to_string(Family f);
 Family parse_family(const std::string& s);  // DataError otherwise
 inline constexpr int kFamilyCodeMax = 5;
 inline bool is_family_code(long long code) { return code >= 0 && code <= kFamilyCodeMax; }
+// The largest harmonic (nodal diameters) a container may carry: beyond any sector count of
+// extrude3d (a 3-D mesh of S sectors resolves h <= S/2), so larger is a corrupt file.
+inline constexpr int kMaxHarmonic = 10000;
 // The family_names string of a container: a single wheel's keeps the original four names
 // (its files stay byte-identical); a wheelset's lists every family.
 const char* family_names(bool wheelset);
@@ -50,6 +54,26 @@ struct ModeLabel {
 // wheel 1 is >= kParityCorrelation / <= -kParityCorrelation, else mixed.
 ModeLabel label_axi_mode(const mesh::SectionMesh& mesh, const io::SparseReal& M, const Eigen::VectorXd& x,
                          double freq_hz, double rigid_hz, int h = -1);
+
+// The same rules with what depends on the mesh alone (lumped masses, radial bands, a
+// wheelset's parts and mirror map) worked out once: for labelling many modes of one mesh
+// (a Campbell diagram labels thousands). Keeps references to mesh and M; const calls are
+// safe from several threads.
+class AxiModeLabeller {
+public:
+    AxiModeLabeller(const mesh::SectionMesh& mesh, const io::SparseReal& M);
+    ~AxiModeLabeller();
+    ModeLabel operator()(const Eigen::VectorXd& x, double freq_hz, double rigid_hz, int h = -1) const;
+
+private:
+    static constexpr int kBands = 24;
+    const mesh::SectionMesh& mesh_;
+    const io::SparseReal& M_;
+    Eigen::VectorXd lumped_;            // nodal masses
+    std::vector<char> counted_;         // nodes whose bands count nodal circles
+    std::vector<int> band_;             // radial band of each node
+    std::unique_ptr<WheelsetParts> parts_;  // wheelsets only
+};
 
 // The columns every modes container has, one row per mode: h, freq_hz, nc, family (codes)
 // with family_names, multiplicity; for a wheelset (any row's wheels != None) also wheels

@@ -4,6 +4,7 @@
 
 #include "core/errors.hpp"
 #include "core/units.hpp"
+#include "io/checked_read.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -82,15 +83,15 @@ Eigen::Matrix3Xd sample_orbit(const Eigen::Vector3cd& x, int n) {
 
 OrbitSet campbell_orbits(const io::MatFile& f, const OrbitSelection& sel) {
     OrbitSet s;
-    s.model = f.has("model") ? f.text("model") : std::string();
+    s.model = f.text("model");
     if (s.model != "fe3d" && s.model != "modal" && s.model != "axi")
         throw DataError("campbell container of model '" + s.model + "': orbits need model fe3d, modal or axi");
     s.frame = f.text("frame");
     const io::IntArray sp = f.ints("root_speed"), h = f.ints("root_h"), dir = f.ints("root_direction");
-    const Eigen::MatrixXd& om = f.dense("root_omega");
-    const Eigen::MatrixXd& gr = f.dense("root_growth");
-    const Eigen::MatrixXd& kmh = f.dense("speed_kmh");
-    const Eigen::MatrixXd& Om = f.dense("Omega");
+    const Eigen::MatrixXd& om = io::finite_dense(f, "root_omega");
+    const Eigen::MatrixXd& gr = io::finite_dense(f, "root_growth");
+    const Eigen::MatrixXd& kmh = io::finite_dense(f, "speed_kmh");
+    const Eigen::MatrixXd& Om = io::finite_dense(f, "Omega");
     const Eigen::Index R = static_cast<Eigen::Index>(sp.data.size());
     if (static_cast<Eigen::Index>(h.data.size()) != R || static_cast<Eigen::Index>(dir.data.size()) != R ||
         om.size() != R || gr.size() != R)

@@ -9,6 +9,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <cstdio>
 
 namespace ew::analysis {
@@ -122,12 +123,17 @@ std::vector<int> int_column(const io::MatFile& f, const std::string& name, Eigen
     const io::IntArray a = f.ints(name);
     if (static_cast<Eigen::Index>(a.data.size()) != n)
         throw DataError(name + " has " + n_str(static_cast<Eigen::Index>(a.data.size())) + " entries for " + n_str(n) + " shapes");
+    for (size_t k = 0; k < a.data.size(); ++k)
+        if (a.data[k] < -kMaxHarmonic || a.data[k] > std::numeric_limits<int>::max())
+            throw DataError(name + "(" + std::to_string(k + 1) + ") = " + std::to_string(a.data[k]) + " is out of range");
     return {a.data.begin(), a.data.end()};
 }
 
 std::vector<double> real_column(const io::MatFile& f, const std::string& name, Eigen::Index n) {
     const Eigen::MatrixXd& a = f.dense(name);
     if (a.size() != n) throw DataError(name + " has " + n_str(a.size()) + " entries for " + n_str(n) + " shapes");
+    for (Eigen::Index k = 0; k < n; ++k)
+        if (!std::isfinite(a(k))) throw DataError(name + "(" + n_str(k + 1) + ") is not a finite number");
     return {a.data(), a.data() + a.size()};
 }
 
@@ -152,6 +158,12 @@ Meta read_meta(const io::MatFile& f, Eigen::Index n) {
         m.h = int_column(f, "h", n);
         m.family = int_column(f, "family", n);
     }
+    for (size_t k = 0; k < m.h.size(); ++k)
+        if (m.h[k] < 0 || m.h[k] > kMaxHarmonic)
+            throw DataError("shape " + std::to_string(k + 1) + " has harmonic " + std::to_string(m.h[k]) + " (expected 0.." +
+                            std::to_string(kMaxHarmonic) + ")");
+    for (int d : m.direction)
+        if (d < -1 || d > 1) throw DataError("direction code " + std::to_string(d) + " is not -1, 0 or 1");
     for (int c : m.family)
         if (!is_family_code(c)) throw DataError("family code " + std::to_string(c) + " is not one of 0.." + std::to_string(kFamilyCodeMax) + " (" + family_names(true) + ")");
     return m;
@@ -184,7 +196,7 @@ Eigen::Vector3cd to_cartesian(const Eigen::Vector3cd& w, double theta) {
 ShapeSet shape_fields(const io::MatFile& f, const ShapeSelection& sel) {
     ShapeSet s;
     s.kind = f.has("kind") ? f.text("kind") : std::string();
-    s.model = f.has("model") ? f.text("model") : std::string();
+    s.model = f.text("model");
     if (s.model != "fe3d" && s.model != "modal" && s.model != "axi")
         throw DataError("container of model '" + s.model + "': mode shapes need model fe3d, modal or axi");
     s.frame = f.has("frame") ? f.text("frame") : std::string();

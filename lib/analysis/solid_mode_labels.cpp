@@ -7,6 +7,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <memory>
 #include <numbers>
 #include <string>
 #include <vector>
@@ -38,6 +39,7 @@ struct SolidModeLabeller::Impl {
     Eigen::VectorXd weight;            // lumped section mass per section node
     io::SparseReal M;                  // axisymmetric consistent mass, real form
     int dofs = 0;                      // 3 * nodes of the solid mesh
+    std::unique_ptr<AxiModeLabeller> axi;  // on section and M above (Impl does not move)
 };
 
 namespace {
@@ -141,6 +143,7 @@ SolidModeLabeller::SolidModeLabeller(const mesh::SolidMesh& mesh) : impl_(std::m
         I.sin_t[k] = std::sin(t);
     }
     section_masses(I.section, I.M, I.weight);
+    I.axi = std::make_unique<AxiModeLabeller>(I.section, I.M);
 }
 
 SolidModeLabeller::~SolidModeLabeller() = default;
@@ -236,7 +239,7 @@ SolidModeLabel SolidModeLabeller::label(const Eigen::VectorXd& xr, const Eigen::
         for (int c = 0; c < 3; ++c) b2 += I.weight[s] * V[3 * s + c] * V[3 * s + c];
     const cd turn = std::abs(b2) > 0 ? std::polar(1.0, -0.5 * std::arg(b2)) : cd(1.0);
     const Eigen::VectorXd v = (turn * V).real() / N;
-    out.label = label_axi_mode(I.section, I.M, v, freq_hz, rigid_hz, std::abs(out.h));
+    out.label = (*I.axi)(v, freq_hz, rigid_hz, std::abs(out.h));
     return out;
 }
 

@@ -4,6 +4,7 @@
 #include "core/errors.hpp"
 
 #include <cmath>
+#include <cstdio>
 #include <set>
 #include <sstream>
 
@@ -44,7 +45,12 @@ std::vector<double> parse_real_range(const std::string& text, const std::string&
     if (!(step > 0)) throw bad("the step must be positive");
     if (b < a) throw bad("the stop is below the start");
     double count = std::floor((b - a) / step * (1 + 1e-12)) + 1;
-    if (count > static_cast<double>(max_count)) throw bad("too many values (" + std::to_string(static_cast<long long>(count)) + ")");
+    // Compared as doubles: a count past 2^63 has no integer type to go through.
+    if (!(count <= static_cast<double>(max_count))) {
+        char n[32];
+        std::snprintf(n, sizeof n, "%.6g", count);
+        throw bad(std::string("too many values (") + n + ", at most " + std::to_string(max_count) + ")");
+    }
     std::vector<double> out;
     for (long k = 0; k < static_cast<long>(count); ++k) out.push_back(a + static_cast<double>(k) * step);
     return out;

@@ -402,6 +402,8 @@ Profile parse_profile(std::istream& in, const std::string& source, const ParseOp
             prof.line.insert(prof.line.begin() + at, ln);
             prof.contact = static_cast<int>(at);
         }
+        // Rolling radius R0 sets v = Omega R0 and the contact's place: it cannot be the axis.
+        if (!(prof.R0() > 0)) throw err("contact point " + mm(q) + " is on the axis (r = 0): the contact radius must be positive");
     }
     validate(prof, notes);
     check_size(prof, opt.units);

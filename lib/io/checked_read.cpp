@@ -26,6 +26,14 @@ Eigen::VectorXd column_vector(const MatFile& f, const std::string& name, Eigen::
     return v.col(0);
 }
 
+const Eigen::MatrixXd& finite_dense(const MatFile& f, const std::string& name) {
+    const Eigen::MatrixXd& v = f.dense(name);
+    for (Eigen::Index k = 0; k < v.size(); ++k)
+        if (!std::isfinite(v.data()[k]))
+            throw DataError(name + ": entry " + std::to_string(k + 1) + " is " + (std::isnan(v.data()[k]) ? "NaN" : "infinite"));
+    return v;
+}
+
 Eigen::Matrix<int, Eigen::Dynamic, Eigen::Dynamic> connectivity(const MatFile& f, const std::string& name, int npe,
                                                                 int num_nodes, const std::string& what) {
     IntArray el = f.ints(name);

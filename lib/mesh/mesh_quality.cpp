@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <cstdio>
 #include <numbers>
 
 namespace ew::mesh {
@@ -86,6 +87,36 @@ QualitySummary quality(const SectionMesh& m) {
         if (s < q.min_scaled_jacobian) q.min_scaled_jacobian = s, q.worst_jacobian_element = e;
     }
     return q;
+}
+
+std::vector<int> badly_shaped_elements(const SectionMesh& m) {
+    std::vector<int> out;
+    for (int e = 0; e < m.num_elements(); ++e) {
+        const double s = scaled_jacobian(m, e);
+        if (s > 0 && s < kBadScaledJacobian) out.push_back(e);
+    }
+    return out;
+}
+
+std::string badly_shaped_warning(const SectionMesh& m) {
+    const std::vector<int> bad = badly_shaped_elements(m);
+    if (bad.empty()) return "";
+    double worst = INFINITY;
+    int worst_e = bad.front();
+    for (int e : bad) {
+        const double s = scaled_jacobian(m, e);
+        if (s < worst) worst = s, worst_e = e;
+    }
+    std::string ids;
+    const size_t shown = std::min<size_t>(bad.size(), 8);
+    for (size_t i = 0; i < shown; ++i) ids += (i ? ", " : "") + std::to_string(bad[i] + 1);
+    if (shown < bad.size()) ids += ", ...";
+    char worst_text[128];
+    std::snprintf(worst_text, sizeof worst_text, " (scaled Jacobian < %.2f): ", kBadScaledJacobian);
+    std::string head = std::to_string(bad.size()) + " badly shaped element" + (bad.size() == 1 ? "" : "s") + worst_text;
+    std::snprintf(worst_text, sizeof worst_text, "; worst %d (scaled Jacobian %.3f, min angle %.1f deg)", worst_e + 1,
+                  worst, min_angle_deg(m, worst_e));
+    return head + ids + worst_text + "; smooth the profile's sharp corners or refine there (--size)";
 }
 
 }  // namespace ew::mesh

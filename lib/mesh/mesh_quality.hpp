@@ -3,6 +3,9 @@
 #pragma once
 #include "mesh/section_mesh.hpp"
 
+#include <string>
+#include <vector>
+
 namespace ew::mesh {
 
 // det(d(z, r)/d(xi, eta)) of element e at the reference point (xi, eta) in [-1, 1]^2.
@@ -22,5 +25,18 @@ struct QualitySummary {
     int worst_jacobian_element = -1;
 };
 QualitySummary quality(const SectionMesh& m);
+
+// Valid but badly shaped elements: scaled Jacobian (above) below this, i.e. a corner angle
+// below about 14.5 deg or above 165.5 deg, or as distorted at a Gauss point. The mesher's
+// own elements stay above 0.35 (its triangles' 20.7 deg bound); sharp profile corners and
+// foreign meshes can go below.
+inline constexpr double kBadScaledJacobian = 0.25;
+
+// The 0-based ids of the elements with 0 < scaled Jacobian < kBadScaledJacobian, ascending.
+std::vector<int> badly_shaped_elements(const SectionMesh& m);
+
+// One line naming them (1-based; the first 8 ids and the count) and what to do, or "" when
+// there are none. For Context::warn.
+std::string badly_shaped_warning(const SectionMesh& m);
 
 }  // namespace ew::mesh

@@ -83,13 +83,15 @@ Harmonic build_harmonic(const models::AxiMatrices& m, int h, double Omega, doubl
     s.Bf = psi.X.transpose() * Ef;
     s.Br = psi.X.transpose() * Er;
     s.eta = Eigen::VectorXd::Zero(s.w2.size());
-    if (damping.kind == DampingKind::Modal)
+    if (damping.kind == DampingKind::Modal) {
+        const analysis::AxiModeLabeller label(m.mesh, m.M);
         for (Eigen::Index j = 0; j < s.w2.size(); ++j) {
             const double f = units::rad_to_hz(std::sqrt(std::max(0.0, s.w2(j))));
             const Eigen::VectorXd x = ax.trivial ? Eigen::VectorXd(psi.X.col(j)) : Eigen::VectorXd(ax.T * psi.X.col(j));
-            const analysis::ModeLabel lab = analysis::label_axi_mode(m.mesh, m.M, x, f, analysis::kRigidHz, h);
+            const analysis::ModeLabel lab = label(x, f, analysis::kRigidHz, h);
             s.eta(j) = lab.family == analysis::Family::Rigid ? 0.0 : damping.modal_eta(h, lab.family);
         }
+    }
     if (keep_sparse) {
         s.K = K, s.Ktot = Kt, s.M = M, s.Gs = Gs;
         s.Ef = Ef, s.Er = Er;
@@ -167,7 +169,10 @@ FrfResult frf_axi(const models::AxiMatrices& m, const FrfSpec& spec) {
         signed_h.emplace_back(static_cast<int>(i), +1);
         if (sys[i].h > 0) signed_h.emplace_back(static_cast<int>(i), -1);
     }
-    for (const auto& [i, sigma] : signed_h) {
+    for (const auto& ih : signed_h) {
+        // Not a structured binding: lambdas cannot capture those before clang 16 (the
+        // sanitized and fuzz builds use Debian's clang 14).
+        const int i = ih.first, sigma = ih.second;
         const Harmonic& s = sys[static_cast<size_t>(i)];
         r.basis_size = std::max(r.basis_size, static_cast<int>(s.w2.size()));
         for (Resonance p : gyroscopic_resonances(s.Kt, s.G, s.w2, sigma, s.h, spec.Omega, [&](double w) {

@@ -18,15 +18,19 @@ struct GyroscopicSolver::Impl {
     bool symmetric = false;
     Eigen::MatrixXd V;           // M-orthonormal basis
     Eigen::MatrixXd k, ks, gs;   // projections
-    Eigen::MatrixXd KV, KsV, GsV, MV;  // full-model products with the basis (residuals)
+    Eigen::MatrixXd KV, KsV;     // full-model products with the basis (zero roots' residuals)
+    Eigen::MatrixXd ops;         // [K V, Ks V, Gs V, M V]: every real root's residual in one product
     LLT Mllt;
     std::unique_ptr<QuadraticPencil> pencil;
 
     void build_basis();
     std::vector<GyroRoot> reduced_roots(double Omega) const;
-    double real_root_in_full_model(const Eigen::VectorXcd& z, double Omega, double w, GyroRoot& r) const;
+    void real_roots_in_full_model(const Eigen::MatrixXd& Y, double Omega, Eigen::VectorXd& w, std::vector<GyroRoot*>& out) const;
     bool is_zero_root(const Eigen::VectorXcd& z, double Omega, GyroRoot& r) const;
-    void refine(GyroRoot& r, double Omega, PencilFactorization& f) const;
+    void separate_degenerate_clusters(const Eigen::VectorXcd& ev, Eigen::MatrixXcd& Y, double Omega) const;
+    bool dense_roots_symmetric(double Omega, Eigen::VectorXcd& ev, Eigen::MatrixXcd& Y) const;
+    void dense_roots_general(double Omega, Eigen::VectorXcd& ev, Eigen::MatrixXcd& Y) const;
+    void refine(GyroRoot& r, double Omega, PencilFactorization& f, const std::vector<const Eigen::VectorXd*>& deflate) const;
 };
 
 namespace {
@@ -49,6 +53,16 @@ Eigen::MatrixXd m_orthonormalise(const Eigen::MatrixXd& A, const io::SparseReal&
         Q.col(q++) = v / n1;
     }
     return Q.leftCols(q);
+}
+
+// The real form of a reduced eigenvector of a real root: rotated so that its largest entry
+// is real, real part kept, unit length.
+Eigen::VectorXd real_form(const Eigen::VectorXcd& z) {
+    Eigen::Index imax = 0;
+    z.cwiseAbs().maxCoeff(&imax);
+    Eigen::VectorXd y = (z * (std::conj(z[imax]) / std::abs(z[imax]))).real();
+    y.normalize();
+    return y;
 }
 
 }  // namespace
@@ -75,13 +89,17 @@ void GyroscopicSolver::Impl::build_basis() {
     A.leftCols(modes.X.cols()) = modes.X;
     for (size_t j = 0; j < aug.size(); ++j) A.col(modes.X.cols() + static_cast<Eigen::Index>(j)) = aug[j];
     V = m_orthonormalise(A, M);
-    KV = K * V;
-    KsV = *m.Ks * V;
-    GsV = *m.Gs * V;
-    MV = M * V;
+    const Eigen::Index q = V.cols();
+    ops.resize(K.rows(), 4 * q);
+    ops.middleCols(0, q) = K * V;
+    ops.middleCols(q, q) = *m.Ks * V;
+    ops.middleCols(2 * q, q) = *m.Gs * V;
+    ops.middleCols(3 * q, q) = M * V;
+    KV = ops.middleCols(0, q);
+    KsV = ops.middleCols(q, q);
     k = V.transpose() * KV;
     ks = V.transpose() * KsV;
-    gs = V.transpose() * GsV;
+    gs = V.transpose() * ops.middleCols(2 * q, q);
     k = 0.5 * (k + k.transpose()).eval();
     gs = 0.5 * (gs + gs.transpose()).eval();
     if (symmetric) ks = 0.5 * (ks + ks.transpose()).eval();
@@ -94,10 +112,7 @@ void GyroscopicSolver::Impl::build_basis() {
 // distance it was moved as its error estimate. (A genuine low root, e.g. a backward wave
 // near a critical speed, has ||K0 x|| = |omega| ||(G - omega M) x||, far above that.)
 bool GyroscopicSolver::Impl::is_zero_root(const Eigen::VectorXcd& z, double Omega, GyroRoot& r) const {
-    Eigen::Index imax = 0;
-    z.cwiseAbs().maxCoeff(&imax);
-    Eigen::VectorXd y = (z * (std::conj(z[imax]) / std::abs(z[imax]))).real();
-    y.normalize();
+    const Eigen::VectorXd y = real_form(z);
     Eigen::VectorXd res = KV * y + (Omega * Omega) * (KsV * y);
     double rn = std::sqrt(std::max(0.0, res.dot(Mllt.solve(res))));
     if (rn > 1e-8 * opt.omega_max * opt.omega_max) return false;
@@ -108,31 +123,45 @@ bool GyroscopicSolver::Impl::is_zero_root(const Eigen::VectorXcd& z, double Omeg
     return true;
 }
 
-// A real root of the reduced model, taken to the full model: the mode x = V y (real,
-// M-normalised, sign-normalised), the root of its Rayleigh functional a + b w - w^2 = 0
-// nearest the reduced value (stationary, so second order in the error of x, where the
-// dense value would carry the rounding of the reduced solve), and the first-order error
-// estimate ||P x||_{M^-1} / |x^T P' x| from the full-model residual (returned in r).
-double GyroscopicSolver::Impl::real_root_in_full_model(const Eigen::VectorXcd& z, double Omega, double w,
-                                                       GyroRoot& r) const {
-    Eigen::Index imax = 0;
-    z.cwiseAbs().maxCoeff(&imax);
-    Eigen::VectorXd y = (z * (std::conj(z[imax]) / std::abs(z[imax]))).real();
-    y.normalize();  // V is M-orthonormal: ||x||_M = ||y||
-    Eigen::VectorXd ky = (k + Omega * Omega * ks) * y, gy = gs * y;
-    double a = y.dot(ky), b = 2.0 * Omega * y.dot(gy);
-    double disc = b * b + 4 * a;
-    if (disc >= 0) {
-        double w1 = 0.5 * (b + std::sqrt(disc)), w2 = 0.5 * (b - std::sqrt(disc));
-        w = std::abs(w1 - w) < std::abs(w2 - w) ? w1 : w2;
+// The real roots of the reduced model, taken to the full model, all at once (`Y`: their
+// reduced vectors, real form, unit; `w`: the reduced values). For each: the mode
+// x = V y (real, M-normalised, sign-normalised), the root of its Rayleigh functional
+// a + b w - w^2 = 0 nearest the reduced value (stationary, so second order in the error of
+// x, where the dense value would carry the rounding of the reduced solve), and the
+// first-order error estimate ||P x||_{M^-1} / |x^T P' x| from the full-model residual.
+// The residuals of all roots are one product [KV KsV GsV MV] C: a matrix product runs
+// several times faster than the same work as one matrix-vector product per root.
+void GyroscopicSolver::Impl::real_roots_in_full_model(const Eigen::MatrixXd& Y, double Omega, Eigen::VectorXd& w,
+                                                      std::vector<GyroRoot*>& out) const {
+    const Eigen::Index q = Y.rows(), m = Y.cols();
+    if (m == 0) return;
+    const Eigen::MatrixXd KY = (k + Omega * Omega * ks) * Y, GY = gs * Y;
+    Eigen::MatrixXd C(4 * q, m);
+    Eigen::VectorXd slope(m);
+    for (Eigen::Index j = 0; j < m; ++j) {
+        const double a = Y.col(j).dot(KY.col(j)), b = 2.0 * Omega * Y.col(j).dot(GY.col(j));
+        const double disc = b * b + 4 * a;
+        if (disc >= 0) {
+            const double w1 = 0.5 * (b + std::sqrt(disc)), w2 = 0.5 * (b - std::sqrt(disc));
+            w[j] = std::abs(w1 - w[j]) < std::abs(w2 - w[j]) ? w1 : w2;
+        }
+        slope[j] = std::abs(b - 2.0 * w[j]);
+        C.block(0, j, q, 1) = Y.col(j);
+        C.block(q, j, q, 1) = (Omega * Omega) * Y.col(j);
+        C.block(2 * q, j, q, 1) = (2.0 * Omega * w[j]) * Y.col(j);
+        C.block(3 * q, j, q, 1) = -(w[j] * w[j]) * Y.col(j);
     }
-    Eigen::VectorXd res = KV * y + (Omega * Omega) * (KsV * y) + (2.0 * Omega * w) * (GsV * y) - (w * w) * (MV * y);
-    double slope = std::abs(b - 2.0 * w);
-    double rn = std::sqrt(std::max(0.0, res.dot(Mllt.solve(res))));
-    r.error_estimate = slope > 0 ? rn / slope : std::numeric_limits<double>::infinity();
-    r.x = V * y;
-    solve::normalise_sign(r.x);
-    return w;
+    const Eigen::MatrixXd R = ops * C;
+    const Eigen::MatrixXd Minv_R = Mllt.solve(R);
+    const Eigen::MatrixXd X = V * Y;
+    for (Eigen::Index j = 0; j < m; ++j) {
+        GyroRoot& r = *out[static_cast<size_t>(j)];
+        const double rn = std::sqrt(std::max(0.0, R.col(j).dot(Minv_R.col(j))));
+        r.omega = w[j];
+        r.error_estimate = slope[j] > 0 ? rn / slope[j] : std::numeric_limits<double>::infinity();
+        r.x = X.col(j);
+        solve::normalise_sign(r.x);
+    }
 }
 
 namespace {
@@ -173,14 +202,102 @@ void second_order_bounds(std::vector<GyroRoot>& roots, std::vector<std::pair<siz
 
 }  // namespace
 
-std::vector<GyroRoot> GyroscopicSolver::Impl::reduced_roots(double Omega) const {
+// Two wheels on one axle give pairs of real roots degenerate to 1e-10 (mirror images);
+// the dense non-symmetric eigen-solver then returns two nearly parallel vectors for them,
+// which is no basis of the pair's space. For every group of such roots (consecutive in
+// frequency within 1e-6, some two of them with |cos| > 0.5), the group's vectors are
+// replaced by the eigenvectors of the symmetric P_r(w) = k0 + 2 Omega w gs - w^2 I, at the
+// group's mean w, of its k smallest |eigenvalues|: the near-null space of P_r there, an
+// orthonormal basis of the pair's modes. Each then gets its own Rayleigh root and residual
+// (real_root_in_full_model), and the cluster bound covers the pair together. Groups
+// without parallel vectors are left untouched (single wheels keep their bytes).
+void GyroscopicSolver::Impl::separate_degenerate_clusters(const Eigen::VectorXcd& ev, Eigen::MatrixXcd& Y,
+                                                           double Omega) const {
+    if (!symmetric) return;
+    std::vector<Eigen::Index> real;
+    for (Eigen::Index i = 0; i < ev.size(); ++i) {
+        const double a = std::abs(ev[i]);
+        if (a < opt.zero_band || std::abs(ev[i].real()) > opt.omega_max * (1 + 1e-6)) continue;
+        if (std::abs(ev[i].imag()) <= 1e-9 * std::max(std::abs(ev[i].real()), opt.zero_band)) real.push_back(i);
+    }
+    std::sort(real.begin(), real.end(), [&](Eigen::Index a, Eigen::Index b) { return ev[a].real() < ev[b].real(); });
+    const Eigen::Index q = Y.rows();
+    const Eigen::MatrixXd k0 = k + Omega * Omega * ks;
+    size_t start = 0;
+    while (start < real.size()) {
+        size_t end = start + 1;
+        while (end < real.size() && std::abs(ev[real[end]].real() - ev[real[end - 1]].real()) <=
+                                        1e-6 * std::abs(ev[real[end]].real()))
+            ++end;
+        const size_t n = end - start;
+        bool parallel = false;
+        std::vector<Eigen::VectorXd> y;
+        for (size_t j = start; j < end; ++j) y.push_back(real_form(Y.col(real[j])));
+        for (size_t a = 0; a < n && !parallel; ++a)
+            for (size_t b = a + 1; b < n && !parallel; ++b) parallel = std::abs(y[a].dot(y[b])) > 0.5;
+        if (parallel) {
+            double w = 0;
+            for (size_t j = start; j < end; ++j) w += ev[real[j]].real() / static_cast<double>(n);
+            Eigen::MatrixXd P = k0 + (2.0 * Omega * w) * gs;
+            P.diagonal().array() -= w * w;
+            Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> es(0.5 * (P + P.transpose()));
+            if (es.info() != Eigen::Success) throw NumericalError("eigen-solution of a degenerate cluster failed");
+            std::vector<Eigen::Index> order(static_cast<size_t>(q));
+            for (Eigen::Index j = 0; j < q; ++j) order[static_cast<size_t>(j)] = j;
+            std::sort(order.begin(), order.end(), [&](Eigen::Index a, Eigen::Index b) {
+                const double ea = std::abs(es.eigenvalues()[a]), eb = std::abs(es.eigenvalues()[b]);
+                return ea != eb ? ea < eb : a < b;
+            });
+            // Members keep their order in `ev`; each takes one null vector.
+            std::vector<Eigen::Index> members(real.begin() + static_cast<long>(start), real.begin() + static_cast<long>(end));
+            std::sort(members.begin(), members.end());
+            for (size_t j = 0; j < n; ++j)
+                Y.col(members[j]) = es.eigenvectors().col(order[j]).cast<std::complex<double>>();
+        }
+        start = end;
+    }
+}
+
+// The reduced problem (K0 + omega G - omega^2 I) y = 0, K0 = k + Omega^2 ks, G = 2 Omega gs,
+// when K0 is positive semi-definite (a gyroscopically stable system: below any divergence
+// speed), as the real symmetric eigenproblem of its 2q linearisation
+//     omega (u, v) = [[0, L^T], [L, G]] (u, v),  K0 = L L^T,  y = v
+// (same characteristic polynomial as the QEP, so the same roots with multiplicity). A
+// symmetric solver is several times faster than the general one, gives real roots exactly,
+// and orthonormal vectors where roots are degenerate. L = Q Lambda^1/2 from K0 = Q Lambda Q^T.
+// For a zero root (rigid mode) v can vanish, with u in the null space of K0: then y = u.
+// Returns false (and nothing) when K0 has a clearly negative eigenvalue.
+bool GyroscopicSolver::Impl::dense_roots_symmetric(double Omega, Eigen::VectorXcd& ev, Eigen::MatrixXcd& Y) const {
+    if (!symmetric) return false;
     const Eigen::Index q = V.cols();
-    // No mode of this harmonic up to basis_factor x omega_max: nothing in the band (the
-    // Sturm count confirms it), and an empty dense problem must not reach the eigen-solver.
-    if (q == 0) return {};
-    // nu z = [[0, I], [K0 / s^2, G / s]] z with omega = s nu, z = (x, nu x),
-    // K0 = k + Omega^2 ks, G = 2 Omega gs (the reduced mass is the identity). Scaling by
-    // s = omega_max balances the blocks, which the dense eigen-solver needs for accuracy.
+    const double sc = opt.omega_max;  // scales the blocks to order one
+    const Eigen::MatrixXd K0 = (k + Omega * Omega * ks) / (sc * sc);
+    Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> e0(0.5 * (K0 + K0.transpose()));
+    if (e0.info() != Eigen::Success) return false;
+    const double lmax = std::max(e0.eigenvalues().cwiseAbs().maxCoeff(), 1.0);
+    if (e0.eigenvalues().minCoeff() < -1e-12 * lmax) return false;
+    const Eigen::MatrixXd L = e0.eigenvectors() * e0.eigenvalues().cwiseMax(0.0).cwiseSqrt().asDiagonal();
+    Eigen::MatrixXd A = Eigen::MatrixXd::Zero(2 * q, 2 * q);
+    A.topRightCorner(q, q) = L.transpose();
+    A.bottomLeftCorner(q, q) = L;
+    A.bottomRightCorner(q, q) = (2.0 * Omega / sc) * gs;
+    Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> es(A);
+    if (es.info() != Eigen::Success) return false;
+    ev = (es.eigenvalues() * sc).cast<std::complex<double>>();
+    Y.resize(q, 2 * q);
+    for (Eigen::Index i = 0; i < 2 * q; ++i) {
+        const auto u = es.eigenvectors().col(i).head(q), v = es.eigenvectors().col(i).tail(q);
+        const bool zero = std::abs(ev[i]) < opt.zero_band && v.norm() < 1e-6 * u.norm();
+        Y.col(i) = (zero ? Eigen::VectorXd(u) : Eigen::VectorXd(v)).cast<std::complex<double>>();
+    }
+    return true;
+}
+
+// The general case: nu z = [[0, I], [K0 / s^2, G / s]] z with omega = s nu, z = (y, nu y).
+// Scaling by s = omega_max balances the blocks, which the dense eigen-solver needs for
+// accuracy. Complex roots (flutter, divergence) come out here.
+void GyroscopicSolver::Impl::dense_roots_general(double Omega, Eigen::VectorXcd& ev, Eigen::MatrixXcd& Y) const {
+    const Eigen::Index q = V.cols();
     const double sc = opt.omega_max;
     Eigen::MatrixXd C = Eigen::MatrixXd::Zero(2 * q, 2 * q);
     C.topRightCorner(q, q).setIdentity();
@@ -188,9 +305,21 @@ std::vector<GyroRoot> GyroscopicSolver::Impl::reduced_roots(double Omega) const 
     C.bottomRightCorner(q, q) = (2.0 * Omega / sc) * gs;
     Eigen::EigenSolver<Eigen::MatrixXd> es(C, true);
     if (es.info() != Eigen::Success) throw NumericalError("dense eigen-solution of the reduced gyroscopic problem failed");
-    const Eigen::VectorXcd ev = es.eigenvalues() * sc;
-    Eigen::MatrixXcd Z = es.eigenvectors();
+    ev = es.eigenvalues() * sc;
+    Y = es.eigenvectors().topRows(q);
+}
+
+std::vector<GyroRoot> GyroscopicSolver::Impl::reduced_roots(double Omega) const {
+    const Eigen::Index q = V.cols();
+    // No mode of this harmonic up to basis_factor x omega_max: nothing in the band (the
+    // Sturm count confirms it), and an empty dense problem must not reach the eigen-solver.
+    if (q == 0) return {};
+    Eigen::VectorXcd ev;
+    Eigen::MatrixXcd Z;
+    if (!dense_roots_symmetric(Omega, ev, Z)) dense_roots_general(Omega, ev, Z);
+    separate_degenerate_clusters(ev, Z, Omega);
     std::vector<GyroRoot> roots;
+    roots.reserve(static_cast<size_t>(ev.size()));  // pointers into it are kept below
     std::vector<std::pair<size_t, Eigen::Index>> real;  // the real roots: (position in roots, reduced eigenvalue)
     for (Eigen::Index i = 0; i < ev.size(); ++i) {
         if (std::abs(ev[i].real()) > opt.omega_max * (1 + 1e-6)) continue;
@@ -202,28 +331,40 @@ std::vector<GyroRoot> GyroscopicSolver::Impl::reduced_roots(double Omega) const 
             if (j != i) gap = std::min(gap, std::abs(ev[j] - ev[i]));
         r.gap = gap;
         const double floor = 1e-13 * std::max(std::abs(ev[i]), opt.zero_band);
-        if (std::abs(ev[i]) < opt.zero_band && is_zero_root(Z.col(i).head(q), Omega, r)) {
+        if (std::abs(ev[i]) < opt.zero_band && is_zero_root(Z.col(i), Omega, r)) {
             roots.push_back(std::move(r));
             continue;
         }
         bool real_root = std::abs(ev[i].imag()) <= 1e-9 * std::max(std::abs(ev[i].real()), opt.zero_band);
         if (real_root) {
-            r.omega = real_root_in_full_model(Z.col(i).head(q), Omega, ev[i].real(), r);  // r.error_estimate = e1
-            real.emplace_back(roots.size(), i);
+            real.emplace_back(roots.size(), i);  // taken to the full model below, together
         } else {
-            Eigen::VectorXcd x = V.cast<std::complex<double>>() * Eigen::VectorXcd(Z.col(i).head(q));
+            Eigen::VectorXcd x = V.cast<std::complex<double>>() * Eigen::VectorXcd(Z.col(i));
             detail::normalise_mode(x, *m.M);
             r.error_estimate = std::max(floor, detail::error_estimate(m, Omega, r.omega, x, Mllt));
             r.x = x.real();
         }
         roots.push_back(std::move(r));
     }
+    Eigen::MatrixXd Y(q, static_cast<Eigen::Index>(real.size()));
+    Eigen::VectorXd w(Y.cols());
+    std::vector<GyroRoot*> out;
+    for (size_t j = 0; j < real.size(); ++j) {
+        Y.col(static_cast<Eigen::Index>(j)) = real_form(Z.col(real[j].second));
+        w[static_cast<Eigen::Index>(j)] = ev[real[j].second].real();
+        out.push_back(&roots[real[j].first]);
+    }
+    real_roots_in_full_model(Y, Omega, w, out);  // error_estimate = e1
     second_order_bounds(roots, std::move(real), ev, opt.zero_band);
     return roots;
 }
 
-// Rayleigh-quotient (Newton) iteration on the full P(omega) for a real root.
-void GyroscopicSolver::Impl::refine(GyroRoot& r, double Omega, PencilFactorization& f) const {
+// Rayleigh-quotient (Newton) iteration on the full P(omega) for a real root. `deflate`:
+// M-normalised modes of roots degenerate with this one (a wheelset's mirror pair); the
+// iterate is kept M-orthogonal to them, or inverse iteration would take every member of
+// the pair to the same vector.
+void GyroscopicSolver::Impl::refine(GyroRoot& r, double Omega, PencilFactorization& f,
+                                    const std::vector<const Eigen::VectorXd*>& deflate) const {
     double w = r.omega.real();
     Eigen::VectorXd x = r.x;
     const double g = 2.0 * Omega;
@@ -235,6 +376,7 @@ void GyroscopicSolver::Impl::refine(GyroRoot& r, double Omega, PencilFactorizati
         }
         Eigen::VectorXd rhs = g * (*m.Gs * x) - 2.0 * w * (*m.M * x);
         Eigen::VectorXd z = f.solve(rhs);
+        for (const Eigen::VectorXd* d : deflate) z -= d->dot(*m.M * z) * *d;
         double zn = std::sqrt(z.dot(*m.M * z));
         if (!(zn > 0) || !std::isfinite(zn)) break;
         x = z / zn;
@@ -267,7 +409,9 @@ GyroscopicSolver::GyroscopicSolver(const GyroMatrices& m, const GyroOptions& opt
     impl_->symmetric = is_symmetric(*m.Ks) && is_symmetric(*m.K) && is_symmetric(*m.Gs);
     impl_->Mllt.compute(*m.M);
     impl_->pencil = std::make_unique<QuadraticPencil>(m);
-    if (impl_->Mllt.info() != Eigen::Success) throw NumericalError("mass matrix is not positive definite");
+    if (impl_->Mllt.info() != Eigen::Success)
+        throw NumericalError("the mass matrix M is not positive definite: the matrices are damaged or not from "
+                             "assemble; rebuild them with assemble (a positive --rho)");
     impl_->build_basis();
 }
 
@@ -279,13 +423,21 @@ GyroSolution GyroscopicSolver::solve(double Omega, GyroWorkspace& ws) const {
     const Impl& I = *impl_;
     GyroSolution sol;
     sol.roots = I.reduced_roots(Omega);
-    for (auto& r : sol.roots) {
+    for (size_t i = 0; i < sol.roots.size(); ++i) {
+        GyroRoot& r = sol.roots[i];
         // Zero roots (rigid modes) are exact; Newton iteration from a singular P(0) would
         // wander off to another root.
         bool real_root = r.omega.imag() == 0.0 && r.omega.real() != 0.0;
         double tol = I.opt.rel_tol * std::max(std::abs(r.omega.real()), I.opt.zero_band);
-        if (real_root && I.symmetric && r.error_estimate > tol) {
-            I.refine(r, Omega, ws.factor);
+        const bool kept = !(I.opt.mirrored && r.omega.real() < 0);
+        if (real_root && kept && I.symmetric && r.error_estimate > tol) {
+            std::vector<const Eigen::VectorXd*> deflate;
+            for (size_t j = 0; j < i; ++j) {
+                const GyroRoot& o = sol.roots[j];
+                if (o.omega.imag() == 0.0 && std::abs(o.omega.real() - r.omega.real()) <= 1e-6 * std::abs(r.omega.real()))
+                    deflate.push_back(&o.x);
+            }
+            I.refine(r, Omega, ws.factor, deflate);
             ++sol.refined;
         }
     }

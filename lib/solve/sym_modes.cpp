@@ -11,6 +11,7 @@
 #include <Spectra/SymGEigsShiftSolver.h>
 #include <algorithm>
 #include <cmath>
+#include <new>
 #include <numeric>
 #include <string>
 
@@ -47,7 +48,8 @@ public:
         }
         if (!ok)
             throw NumericalError("K - sigma M is not positive definite at sigma = " + std::to_string(sigma) +
-                                 ": the stiffness has negative eigenvalues (unstable or inconsistent model)");
+                                 ": the stiffness has negative eigenvalues (unstable or inconsistent model: assemble "
+                                 "never writes one); rebuild the matrices with assemble");
         factorised_ = true;
         sigma_ = sigma;
     }
@@ -95,6 +97,20 @@ public:
 private:
     const io::SparseReal& M_;
 };
+
+// Why shift-invert Lanczos failed, in words a user can act on. Spectra's own exceptions (a
+// failed tridiagonal eigen-solution, a breakdown) name its internals only; the usual cause
+// is a mass matrix that is not positive definite (a damaged or foreign container: assemble
+// only writes positive densities), which makes the M inner product of Lanczos indefinite.
+// Only run on the failure path: it factorises M once.
+[[noreturn]] void lanczos_failed(const io::SparseReal& M, const std::string& what) {
+    Eigen::SimplicialLLT<io::SparseReal, Eigen::Lower, Eigen::AMDOrdering<int>> llt(M);
+    if (llt.info() != Eigen::Success)
+        throw NumericalError("the mass matrix M is not positive definite, so Lanczos cannot run (" + what +
+                             "): the matrices are damaged or not from assemble; rebuild them with assemble "
+                             "(a positive --rho)");
+    throw NumericalError("shift-invert Lanczos failed (" + what + "): try a lower --fmax or --count");
+}
 
 }  // namespace
 
@@ -161,8 +177,16 @@ SymModes lowest_modes_counted(const io::SparseReal& K, const io::SparseReal& M, 
         Eigen::Index ncv = std::min<Eigen::Index>(n, std::max<Eigen::Index>(2 * nev + 1, nev + 20));
         Spectra::SymGEigsShiftSolver<ShiftInvertOp, MassOp, Spectra::GEigsMode::ShiftInvert> eigs(op, bop, nev, ncv,
                                                                                                   sigma);
-        eigs.init();
-        eigs.compute(Spectra::SortRule::LargestMagn, 2000, 1e-12, Spectra::SortRule::SmallestAlge);
+        try {
+            eigs.init();
+            eigs.compute(Spectra::SortRule::LargestMagn, 2000, 1e-12, Spectra::SortRule::SmallestAlge);
+        } catch (const NumericalError&) {
+            throw;  // ours (the shift's factorisation), already worded
+        } catch (const std::bad_alloc&) {
+            throw;  // out of memory: the tool says so (and another factorisation would not help)
+        } catch (const std::exception& e) {
+            lanczos_failed(M, std::string("Spectra: ") + e.what());
+        }
         if (eigs.info() != Spectra::CompInfo::Successful) {
             nev = nev + 10;
             continue;
@@ -192,8 +216,8 @@ SymModes lowest_modes_counted(const io::SparseReal& K, const io::SparseReal& M, 
                                  std::to_string(want) + " (ill-conditioned stiffness?)");
         return out;
     }
-    throw NumericalError("shift-invert Lanczos found " + std::to_string(got) + " of the " + std::to_string(want) +
-                         " modes below the frequency bound (Sturm count); try a lower --fmax or a finer mesh check");
+    lanczos_failed(M, "found " + std::to_string(got) + " of the " + std::to_string(want) +
+                          " modes below the frequency bound (Sturm count)");
 }
 
 }  // namespace

@@ -77,6 +77,7 @@ snippet() {
         profile_empty) printf '# only a comment\n\n' ;;
         profile_binary) printf 'MATLAB 5.0\0\1\2\3\n' ;;
         profile_contact_off) printf '0 100\n20 100\n20 400\n0 400\ncontact 10 300\n' ;;
+        profile_contact_axis) printf '0 0\n20 0\n20 400\n0 400\ncontact 10 0\n' ;;
         profile_arc_bad) printf '0 100\n20 100\narc abc 5\n20 400\n0 400\n' ;;
         wheel_missing_key) wheel_with '/^nominal_radius/d' ;;
         wheel_bad_number) wheel_with 's/^nominal_radius .*/nominal_radius = abc/' ;;

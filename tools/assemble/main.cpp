@@ -2,6 +2,7 @@
 #include "cli/tool.hpp"
 #include "core/errors.hpp"
 #include "io/container.hpp"
+#include "mesh/mesh_quality.hpp"
 #include "mesh/section_mesh.hpp"
 #include "models/axi_assembly.hpp"
 #include "models/axi_matrices.hpp"
@@ -224,6 +225,7 @@ int main(int argc, char** argv) {
             return;
         }
         const ew::mesh::SectionMesh mesh = ew::mesh::get_section_mesh(in);
+        if (const std::string w = ew::mesh::badly_shaped_warning(mesh); !w.empty()) ctx.warn(w);
         const auto t1 = Clock::now();
         const ew::models::AxiMatrices m =
             ew::models::assemble_axi(mesh, mat, harmonics, stiffening, kinematics, ctx.threads());

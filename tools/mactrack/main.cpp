@@ -97,7 +97,7 @@ int main(int argc, char** argv) {
         if (!a.flag("tsv") && !a.flag("events")) ctx.check_container_output();
         io::MatFile in = ctx.read_container();
         io::expect_kind(in, "campbell", ctx.input_name());
-        const std::string model = in.has("model") ? in.text("model") : std::string("axi");
+        const std::string model = in.text("model");
         if (model == "fe3d")
             throw DataError(ctx.input_name() +
                             ": a Campbell diagram of the fe3d model; track Model 2 instead (assemble --model modal "

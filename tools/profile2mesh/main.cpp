@@ -5,6 +5,7 @@
 #include "geometry/section_mesher.hpp"
 #include "geometry/wheelset.hpp"
 #include "io/container.hpp"
+#include "mesh/mesh_quality.hpp"
 #include "mesh/section_mesh.hpp"
 
 #include <cerrno>
@@ -81,7 +82,9 @@ int main(int argc, char** argv) {
         "  so that elements touch the axis along whole edges; it must leave the axis by faces of\n"
         "  constant z. The default --size gives paper853 345 nodes (1035 DOF at 3 per node) with\n"
         "  Q4, close to the paper's 1026-DOF section; with --order 2, 983 nodes.\n"
-        "  -v prints nodes, elements, DOF, min angle and min scaled Jacobian.";
+        "  -v prints nodes, elements, DOF, min angle and min scaled Jacobian. Elements with a\n"
+        "  scaled Jacobian below 0.25 (a profile corner sharper than about 15 deg) are named in a\n"
+        "  warning.";
     spec.options = {
         {"wheel", 0, "NAME", "built-in wheel (share/eulerwheel/wheels/NAME.wheel)", "paper853"},
         {"wheelset", 0, "NAME", "built-in wheelset (share/eulerwheel/wheelsets/NAME.wheelset), e.g. standard", ""},
@@ -163,6 +166,8 @@ int main(int argc, char** argv) {
             ctx.detail("second wheel: " + std::to_string(m.tread_nodes_2.size()) + " tread nodes, contact node " +
                        std::to_string(m.contact_node_2 + 1) + " at z = " +
                        fmt(m.nodes(m.contact_node_2, 0) * 1e3, "%.6g") + " mm");
+
+        if (const std::string w = ew::mesh::badly_shaped_warning(m); !w.empty()) ctx.warn(w);
 
         ew::io::MatFile file = ew::io::make_container("section-mesh", "SI: m", ctx.provenance());
         ew::mesh::put_section_mesh(file, m);
