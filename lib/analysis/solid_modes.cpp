@@ -7,6 +7,7 @@
 #include "mesh/solid_mesh.hpp"
 #include "solve/sym_modes.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <sstream>
@@ -73,15 +74,19 @@ void put_solid_modes(io::MatFile& f, const SolidModes& modes, const models::Fe3d
 
 std::string solid_modes_tsv(const SolidModes& modes) {
     std::ostringstream s;
-    s << "mode\tfreq_hz\th\tnc\tfamily\tmultiplicity\tpair\th_fraction\n";
+    // A wheelset's table adds the wheels' parity, as Model 3's does (a single wheel's stays).
+    const bool wheelset = std::any_of(modes.modes.begin(), modes.modes.end(),
+                                      [](const SolidMode& md) { return md.label.label.wheels != Wheels::None; });
+    s << "mode\tfreq_hz\th\tnc\tfamily\tmultiplicity\tpair\th_fraction" << (wheelset ? "\twheels\n" : "\n");
     char f[64], p[64];
     int i = 1;
     for (const auto& md : modes.modes) {
         std::snprintf(f, sizeof f, "%.6f", md.freq_hz);
         std::snprintf(p, sizeof p, "%.4f", md.label.h_fraction);
         s << i++ << '\t' << f << '\t' << md.label.h << '\t' << md.label.label.nc << '\t'
-          << to_string(md.label.label.family) << '\t' << (md.pair >= 0 ? 2 : 1) << '\t' << md.pair + 1 << '\t' << p
-          << '\n';
+          << to_string(md.label.label.family) << '\t' << (md.pair >= 0 ? 2 : 1) << '\t' << md.pair + 1 << '\t' << p;
+        if (wheelset) s << '\t' << to_string(md.label.label.wheels);
+        s << '\n';
     }
     return s.str();
 }

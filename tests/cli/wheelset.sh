@@ -34,6 +34,16 @@ extrude3d -i ws.mat --sectors 12 -o ws3d.mat 2> err.txt && pass || fail "extrude
 matinfo ws3d.mat > info.txt 2>&1
 grep -qE "^element_nodes +int64 +[0-9]+x1" info.txt && grep -qE "^axis_nodes +int64 +1x1" info.txt && pass ||
   fail "wheelset solid mesh without element_nodes/axis_nodes: $(grep -E 'element|axis' info.txt)"
+# Model 1 names the wheelset's modes as Model 3 does: its table has the wheels' parity too,
+# every elastic mode's one of symmetric/antisymmetric/mixed, and the lowest h = 0 elastic
+# mode is the axle's torsion with the wheels turning against each other.
+run_ok "fe3d wheelset modes" -- sh -c 'assemble --model fe3d -i ws3d.mat | modes --count 16 --tsv'
+cp run.out ws3d_modes.tsv
+header_is ws3d_modes.tsv mode freq_hz h nc family multiplicity pair h_fraction wheels
+awk -F'\t' 'NR > 1 && $5 != "rigid" && $9 !~ /^(symmetric|antisymmetric|mixed)$/ { bad = bad " " $1 }
+    END { exit bad != "" }' ws3d_modes.tsv && pass || fail "fe3d wheelset: modes without a parity"
+awk -F'\t' 'NR > 1 && $3 == 0 && $5 != "rigid" { print $5, $9; exit }' ws3d_modes.tsv | grep -qx "axle-torsion antisymmetric" &&
+    pass || fail "fe3d wheelset: first elastic h=0 mode: $(awk -F'\t' 'NR > 1 && $3 == 0 && $5 != "rigid"' ws3d_modes.tsv | head -1)"
 
 # Model 3 on the wheelset: 2 rigid modes at h = 0 and at h = 1, none at h = 2.
 run_ok "assemble wheelset" -- assemble --harmonics 0:2 -i ws.mat -o wsax.mat
