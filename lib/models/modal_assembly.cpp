@@ -105,6 +105,7 @@ void canonical_rigid_modes(ModalMatrices& out, const io::SparseReal& M) {
         md.pair = -1;
         md.h_fraction = 1;
         md.shape_family = shape[j];
+        md.wheels = analysis::Wheels::None;  // a rebuilt rigid motion: the file's parity was another vector's
     }
 }
 
@@ -143,6 +144,9 @@ ModalBasis get_modal_basis(const io::MatFile& f, const std::string& source) {
         return a.data;
     };
     const auto h = col("h"), nc = col("nc"), fam = col("family"), mult = col("multiplicity"), pair = col("pair");
+    // A wheelset's modes file names each mode's wheels' parity (put_mode_table); a single
+    // wheel's has no such column.
+    const auto wheels = f.has("wheels") ? col("wheels") : decltype(h){};
     const Eigen::MatrixXd& freq = f.dense("freq_hz");
     const Eigen::MatrixXd& purity = f.dense("h_fraction");
     if (freq.size() != k || purity.size() != k)
@@ -163,6 +167,10 @@ ModalBasis get_modal_basis(const io::MatFile& f, const std::string& source) {
         m.multiplicity = static_cast<int>(mult[i]);
         m.pair = static_cast<int>(pair[i]) - 1;
         m.h_fraction = purity(i);
+        if (!wheels.empty()) {
+            if (wheels[i] < 0 || wheels[i] > static_cast<int>(analysis::Wheels::Mixed)) throw DataError("wheels: unknown code" + where);
+            m.wheels = static_cast<analysis::Wheels>(wheels[i]);
+        }
     }
     for (Eigen::Index i = 0; i < k; ++i)
         if (b.modes[i].pair >= 0 && b.modes[b.modes[i].pair].pair != i)

@@ -44,6 +44,15 @@ awk -F'\t' 'NR > 1 && $5 != "rigid" && $9 !~ /^(symmetric|antisymmetric|mixed)$/
     END { exit bad != "" }' ws3d_modes.tsv && pass || fail "fe3d wheelset: modes without a parity"
 awk -F'\t' 'NR > 1 && $3 == 0 && $5 != "rigid" { print $5, $9; exit }' ws3d_modes.tsv | grep -qx "axle-torsion antisymmetric" &&
     pass || fail "fe3d wheelset: first elastic h=0 mode: $(awk -F'\t' 'NR > 1 && $3 == 0 && $5 != "rigid"' ws3d_modes.tsv | head -1)"
+# Model 2 on that basis reads the parity from the modes file: its roots carry it, and the
+# axle's torsion keeps its antisymmetric wheels at speed.
+assemble --model fe3d -i ws3d.mat -o ws3d.f3.mat 2> err.txt && modes --count 16 -i ws3d.f3.mat -o ws3d.modes.mat 2>> err.txt &&
+    assemble --model modal --basis ws3d.modes.mat -i ws3d.f3.mat -o ws3d.mm.mat 2>> err.txt || fail "Model 2 wheelset: $(cat err.txt)"
+run_ok "modal wheelset campbell" -- campbell --speed 0:300:150 --fmax 300 --tsv -i ws3d.mm.mat
+cp run.out ws3d_camp.tsv
+header_is ws3d_camp.tsv speed_kmh omega_rad_s h direction freq_hz growth_1_s nc family error_hz wheels
+n=$(awk -F'\t' 'NR > 1 && $8 == "axle-torsion" && $10 == "antisymmetric"' ws3d_camp.tsv | wc -l)
+[ "$n" = 3 ] && pass || fail "Model 2 wheelset: $n antisymmetric axle-torsion roots at 0, 150, 300 km/h, expected 3"
 
 # Model 3 on the wheelset: 2 rigid modes at h = 0 and at h = 1, none at h = 2.
 run_ok "assemble wheelset" -- assemble --harmonics 0:2 -i ws.mat -o wsax.mat
