@@ -293,6 +293,11 @@ TEST(ModalVsAxi, EveryModeOfATinyMeshReproducesModel1ToRoundOff) {
     int at_rest = 0;
     for (const auto& [k, f] : f1) {
         if (std::get<0>(k) != 0) continue;
+        // Not the mesh's Nyquist harmonic h = N/2: its shapes are standing waves whose phase
+        // the mesh fixes, the section field Model 1 reads from them is round-off where
+        // sin(h theta) vanishes at every station, and so their nodal circles are too (which
+        // rounding decides: OpenBLAS's Zen and Haswell kernels flip two of them here).
+        if (2 * std::abs(std::get<1>(k)) == m.mesh.sectors) continue;
         ++at_rest;
         auto it = f2.find(k);
         if (it == f2.end()) {
