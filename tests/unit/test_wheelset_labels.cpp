@@ -153,15 +153,16 @@ TEST(WheelsetLabels, AxleBendingIsTheFirstFlexibleH1Mode) {
 // from the mesh, L the axle between the two hubs' inner faces, J_p the body's.
 TEST(WheelsetLabels, AxleTorsionAgainstTwoDisks) {
     const auto& b = bench();
+    const auto h0 = of(0);  // kept: tors points into it
     const analysis::AxiMode* tors = nullptr;
-    for (const auto& md : of(0))
+    for (const auto& md : h0)
         if (md.label.family == Family::AxleTorsion) {
             tors = &md;
             break;
         }
     ASSERT_NE(tors, nullptr);
     EXPECT_EQ(tors->label.wheels, Wheels::Antisymmetric);
-    for (const auto& md : of(0))  // no lower circumferential elastic mode was left unnamed
+    for (const auto& md : h0)  // no lower circumferential elastic mode was left unnamed
         if (md.freq_hz < tors->freq_hz) EXPECT_EQ(md.label.family, Family::Rigid);
 
     const auto d = dims("standard");
@@ -235,8 +236,9 @@ double beam_estimate(const geometry::WheelsetDimensions& d, const models::AxiMat
 
 TEST(WheelsetLabels, AxleBendingAgainstABeamWithTwoWheels) {
     const auto& b = bench();
+    const auto h1 = of(1);  // kept: first points into it
     const analysis::AxiMode* first = nullptr;
-    for (const auto& md : of(1))
+    for (const auto& md : h1)
         if (md.label.family != Family::Rigid) {
             first = &md;
             break;
