@@ -17,6 +17,7 @@ AxiModes axi_modes(const models::AxiMatrices& m, double fmax_hz, int threads, in
     for (const auto& [h, blocks] : m.harmonic) hs.push_back(h);
     std::vector<std::vector<AxiMode>> per(hs.size());
     const double wmax = units::hz_to_rad(fmax_hz);
+    const AxiModeLabeller label(m.mesh, m.M);
     Progress progress("modes: harmonics", static_cast<long>(hs.size()));
     parallel_for(static_cast<int>(hs.size()), threads, [&](int i, int) {
         const int h = hs[i];
@@ -32,8 +33,7 @@ AxiModes axi_modes(const models::AxiMatrices& m, double fmax_hz, int threads, in
             for (Eigen::Index k = 0; k < sm.X.cols(); ++k) solve::normalise_sign(sm.X.col(k));
         }
         // A wheelset's coincident modes (its two wheels' h >= 2 modes) as mirror-parity pairs.
-        split_mirror_clusters(m.mesh, m.M, sm.lambda, sm.X);
-        const AxiModeLabeller label(m.mesh, m.M);
+        if (const WheelsetParts* parts = label.wheelset()) split_mirror_clusters(*parts, m.M, sm.lambda, sm.X);
         for (Eigen::Index k = 0; k < sm.lambda.size(); ++k) {
             AxiMode md;
             md.h = h;

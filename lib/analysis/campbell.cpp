@@ -8,7 +8,7 @@
 #include "core/units.hpp"
 #include "models/axis_regularity.hpp"
 #include "solve/sym_modes.hpp"
-#include "solve/gyro_qep.hpp"
+#include "solve/gyro_common.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -41,52 +41,29 @@ FrameMatrices frame_matrices(const models::AxiMatrices& m, int h, Frame frame) {
     return f;
 }
 
-// Harmonic 0 is its own conjugate: its roots come in pairs omega, -omega that are the same
-// standing mode (the real form's mirror V_t -> -V_t maps one to the other). Keeps Re omega > 0,
-// every purely imaginary root (a divergence's growing and decaying motions are two
-// motions, not one), and half of the zero roots. `roots` is sorted by Re omega.
-void keep_one_of_each_pair(std::vector<solve::GyroRoot>& roots) {
-    size_t zeros = 0;
-    for (const auto& r : roots) zeros += r.omega == 0.0 ? 1 : 0;
-    std::vector<solve::GyroRoot> kept;
-    size_t zeros_kept = 0;
-    for (auto& r : roots) {
-        // Purely imaginary to round-off: the pair's real parts come out as +-1e-12.
-        const bool imaginary = r.omega.imag() != 0 && std::abs(r.omega.real()) <= 1e-9 * std::abs(r.omega.imag());
-        const bool keep = imaginary ? true : r.omega != 0.0 ? r.omega.real() > 0 : 2 * zeros_kept++ < zeros;
-        if (keep) kept.push_back(std::move(r));
-    }
-    roots = std::move(kept);
-}
-
 // A wheelset's roots that coincide (its two wheels' modes, split by about 1e-10: below what
 // the solver resolves) are any mix of the mirror-symmetric and antisymmetric shapes; each
 // such cluster of real roots is M-orthonormalised and turned into parity shapes, as the
 // modes at rest are (split_mirror_clusters), so that the wheels' parity is a label and
 // not chance. Nothing happens for a single wheel.
-void mirror_parity(const models::AxiMatrices& m, std::vector<solve::GyroRoot>& roots) {
-    if (!m.mesh.is_wheelset()) return;
-    for (size_t i = 0; i < roots.size();) {
-        size_t j = i + 1;
-        const double w = roots[i].omega.real();
-        while (j < roots.size() && roots[j].omega.imag() == 0 && roots[i].omega.imag() == 0 &&
-               std::abs(roots[j].omega.real() - w) <= 1e-8 * std::max(std::abs(w), 1.0))
-            ++j;
-        if (j - i >= 2) {
-            const auto c = static_cast<Eigen::Index>(j - i);
-            Eigen::MatrixXd X(roots[i].x.size(), c);
-            for (Eigen::Index q = 0; q < c; ++q) X.col(q) = roots[i + static_cast<size_t>(q)].x;
-            // M-orthonormal (Cholesky of the Gram matrix): any basis of a degenerate root's
-            // space is one of its modes.
-            const Eigen::MatrixXd gram = X.transpose() * (m.M * X);
-            Eigen::LLT<Eigen::MatrixXd> llt(gram);
-            if (llt.info() == Eigen::Success) {
-                X = llt.matrixU().solve<Eigen::OnTheRight>(X);
-                split_mirror_clusters(m.mesh, m.M, Eigen::VectorXd::Constant(c, w), X);
-                for (Eigen::Index q = 0; q < c; ++q) roots[i + static_cast<size_t>(q)].x = X.col(q);
-            }
-        }
-        i = j;
+void mirror_parity(const AxiModeLabeller& label, const io::SparseReal& M, std::vector<solve::GyroRoot>& roots) {
+    const WheelsetParts* parts = label.wheelset();
+    if (!parts) return;
+    for (const auto& [first, last] : solve::detail::coincident_runs(roots, solve::detail::kCoincidentTol)) {
+        bool real = true;
+        for (size_t k = first; k < last; ++k) real = real && roots[k].omega.imag() == 0;
+        if (!real) continue;
+        const auto c = static_cast<Eigen::Index>(last - first);
+        Eigen::MatrixXd X(roots[first].x.size(), c);
+        for (Eigen::Index q = 0; q < c; ++q) X.col(q) = roots[first + static_cast<size_t>(q)].x;
+        // M-orthonormal (Cholesky of the Gram matrix): any basis of a degenerate root's
+        // space is one of its modes.
+        const Eigen::MatrixXd gram = X.transpose() * (M * X);
+        Eigen::LLT<Eigen::MatrixXd> llt(gram);
+        if (llt.info() != Eigen::Success) continue;
+        X = llt.matrixU().solve<Eigen::OnTheRight>(X);
+        split_mirror_clusters(*parts, M, Eigen::VectorXd::Constant(c, roots[first].omega.real()), X);
+        for (Eigen::Index q = 0; q < c; ++q) roots[first + static_cast<size_t>(q)].x = X.col(q);
     }
 }
 
@@ -109,6 +86,13 @@ CampbellResult campbell_axi(const models::AxiMatrices& m, const CampbellSpec& sp
     opt.omega_max = units::hz_to_rad(spec.fmax_hz);
     opt.basis_factor = spec.basis_factor;
     opt.rel_tol = spec.rel_tol;
+    // Harmonic 0 is its own conjugate: its roots come in pairs omega, -omega that are the
+    // same standing mode (the real form's mirror V_t -> -V_t maps one to the other).
+    auto harmonic_options = [&](int h) {
+        solve::GyroOptions o = opt;
+        o.one_of_each_pair = h == 0;
+        return o;
+    };
 
     std::vector<FrameMatrices> fm(nh);
     std::vector<solve::GyroMatrices> gm(nh);
@@ -132,9 +116,7 @@ CampbellResult campbell_axi(const models::AxiMatrices& m, const CampbellSpec& sp
     if (!spec.full_solver) {
         Progress bases("campbell: harmonic bases", nh);
         parallel_for(nh, spec.threads, [&](int i, int) {
-            solve::GyroOptions oh = opt;
-            oh.mirrored = hs[i] == 0;
-            solvers[i] = std::make_unique<solve::GyroscopicSolver>(gm[i], oh);
+            solvers[i] = std::make_unique<solve::GyroscopicSolver>(gm[i], harmonic_options(hs[i]));
             bases.step();
         });
     }
@@ -147,7 +129,7 @@ CampbellResult campbell_axi(const models::AxiMatrices& m, const CampbellSpec& sp
     Progress sweep("campbell: speeds x harmonics", static_cast<long>(ns) * nh);
     parallel_for(ns * nh, workers, [&](int task, int worker) {
         int s = task / nh, i = task % nh;
-        sol[task] = spec.full_solver ? solve::solve_full(gm[i], spec.Omega[s], opt)
+        sol[task] = spec.full_solver ? solve::solve_full(gm[i], spec.Omega[s], harmonic_options(hs[i]))
                                      : solvers[i]->solve(spec.Omega[s], ws[worker][i]);
         sweep.step();
     });
@@ -164,13 +146,12 @@ CampbellResult campbell_axi(const models::AxiMatrices& m, const CampbellSpec& sp
             out.full_solver_points += g.used_full_solver ? 1 : 0;
             out.refined_roots += g.refined;
             std::vector<solve::GyroRoot>& roots = g.roots;
-            if (h == 0) keep_one_of_each_pair(roots);
             if (!ax[i].trivial)
                 for (size_t k = 0; k < roots.size(); ++k) {
                     roots[k].x = ax[i].T * roots[k].x;
                     solve::normalise_sign(roots[k].x);
                 }
-            mirror_parity(m, roots);
+            mirror_parity(label, m.M, roots);
             for (size_t k = 0; k < roots.size(); ++k) {
                 CampbellRoot r;
                 r.speed = s;

@@ -64,6 +64,7 @@ public:
     AxiModeLabeller(const mesh::SectionMesh& mesh, const io::SparseReal& M);
     ~AxiModeLabeller();
     ModeLabel operator()(const Eigen::VectorXd& x, double freq_hz, double rigid_hz, int h = -1) const;
+    const WheelsetParts* wheelset() const { return parts_.get(); }  // null for a single wheel
 
 private:
     static constexpr int kBands = 24;

@@ -192,11 +192,10 @@ WheelsetShares wheelset_shares(const WheelsetParts& p, const mesh::SectionMesh& 
     return s;
 }
 
-void split_mirror_clusters(const mesh::SectionMesh& mesh, const io::SparseReal& M, const Eigen::VectorXd& lambda,
+void split_mirror_clusters(const WheelsetParts& parts, const io::SparseReal& M, const Eigen::VectorXd& lambda,
                            Eigen::MatrixXd& X, double rel_tol) {
-    if (!mesh.is_wheelset() || X.cols() < 2) return;
-    const std::vector<int> mir = mirror_map(mesh, 0.5 * (mesh.nodes(mesh.contact_node, 0) + mesh.nodes(mesh.contact_node_2, 0)),
-                                            1e-9 * std::max(mesh.nodes.col(1).maxCoeff(), mesh.nodes.col(0).cwiseAbs().maxCoeff()));
+    if (X.cols() < 2) return;
+    const std::vector<int>& mir = parts.mirror;
     const Eigen::Index k = X.cols();
     const double scale = std::max(1.0, lambda.cwiseAbs().maxCoeff());
     for (Eigen::Index i = 0; i < k;) {

@@ -64,7 +64,7 @@ inline constexpr double kAxleShare = 0.5, kRigidWheelShare = 0.9, kParityCorrela
 // of the symmetric and antisymmetric ones. Rotates each cluster of columns of X whose
 // eigenvalues agree within rel_tol into mirror-parity vectors (symmetric first), keeping
 // them M-orthonormal; columns with a distinct eigenvalue are untouched.
-void split_mirror_clusters(const mesh::SectionMesh& mesh, const io::SparseReal& M, const Eigen::VectorXd& lambda,
+void split_mirror_clusters(const WheelsetParts& parts, const io::SparseReal& M, const Eigen::VectorXd& lambda,
                            Eigen::MatrixXd& X, double rel_tol = 1e-6);
 
 }  // namespace ew::analysis

@@ -89,27 +89,37 @@ QualitySummary quality(const SectionMesh& m) {
     return q;
 }
 
-std::vector<int> badly_shaped_elements(const SectionMesh& m) {
-    std::vector<int> out;
+namespace {
+struct Shaped {
+    int element;
+    double scaled_jacobian;
+};
+std::vector<Shaped> badly_shaped(const SectionMesh& m) {
+    std::vector<Shaped> out;
     for (int e = 0; e < m.num_elements(); ++e) {
         const double s = scaled_jacobian(m, e);
-        if (s > 0 && s < kBadScaledJacobian) out.push_back(e);
+        if (s > 0 && s < kBadScaledJacobian) out.push_back({e, s});
     }
+    return out;
+}
+}  // namespace
+
+std::vector<int> badly_shaped_elements(const SectionMesh& m) {
+    std::vector<int> out;
+    for (const Shaped& b : badly_shaped(m)) out.push_back(b.element);
     return out;
 }
 
 std::string badly_shaped_warning(const SectionMesh& m) {
-    const std::vector<int> bad = badly_shaped_elements(m);
+    const std::vector<Shaped> bad = badly_shaped(m);
     if (bad.empty()) return "";
     double worst = INFINITY;
-    int worst_e = bad.front();
-    for (int e : bad) {
-        const double s = scaled_jacobian(m, e);
-        if (s < worst) worst = s, worst_e = e;
-    }
+    int worst_e = bad.front().element;
+    for (const Shaped& b : bad)
+        if (b.scaled_jacobian < worst) worst = b.scaled_jacobian, worst_e = b.element;
     std::string ids;
     const size_t shown = std::min<size_t>(bad.size(), 8);
-    for (size_t i = 0; i < shown; ++i) ids += (i ? ", " : "") + std::to_string(bad[i] + 1);
+    for (size_t i = 0; i < shown; ++i) ids += (i ? ", " : "") + std::to_string(bad[i].element + 1);
     if (shown < bad.size()) ids += ", ...";
     char worst_text[128];
     std::snprintf(worst_text, sizeof worst_text, " (scaled Jacobian < %.2f): ", kBadScaledJacobian);

@@ -79,17 +79,44 @@ int found_count(const std::vector<GyroRoot>& roots, const GyroOptions& opt) {
     return n;
 }
 
-bool has_duplicates(const std::vector<GyroRoot>& roots, const io::SparseReal& M) {
-    for (size_t i = 1; i < roots.size(); ++i) {
-        const GyroRoot& a = roots[i - 1];
-        const GyroRoot& b = roots[i];
-        if (a.omega == 0.0 || b.omega == 0.0) continue;
-        if (std::abs(a.omega - b.omega) > 1e-8 * std::abs(a.omega)) continue;
-        Eigen::VectorXd Mb = M * b.x;
-        double ab = a.x.dot(Mb), aa = a.x.dot(M * a.x), bb = b.x.dot(Mb);
-        if (ab * ab > 0.5 * aa * bb) return true;
+std::vector<std::pair<size_t, size_t>> coincident_runs(const std::vector<GyroRoot>& roots, double rel_tol) {
+    std::vector<std::pair<size_t, size_t>> runs;
+    for (size_t i = 0; i < roots.size();) {
+        size_t j = i + 1;
+        if (roots[i].omega != 0.0)
+            while (j < roots.size() && roots[j].omega != 0.0 &&
+                   std::abs(roots[j].omega - roots[j - 1].omega) <= rel_tol * std::abs(roots[j].omega))
+                ++j;
+        if (j - i >= 2) runs.emplace_back(i, j);
+        i = j;
     }
+    return runs;
+}
+
+bool has_duplicates(const std::vector<GyroRoot>& roots, const io::SparseReal& M) {
+    for (const auto& [first, last] : coincident_runs(roots, kCoincidentTol))
+        for (size_t i = first + 1; i < last; ++i) {
+            const GyroRoot& a = roots[i - 1];
+            const GyroRoot& b = roots[i];
+            Eigen::VectorXd Mb = M * b.x;
+            double ab = a.x.dot(Mb), aa = a.x.dot(M * a.x), bb = b.x.dot(Mb);
+            if (ab * ab > 0.5 * aa * bb) return true;
+        }
     return false;
+}
+
+void keep_one_of_each_pair(std::vector<GyroRoot>& roots) {
+    size_t zeros = 0;
+    for (const auto& r : roots) zeros += r.omega == 0.0 ? 1 : 0;
+    std::vector<GyroRoot> kept;
+    size_t zeros_kept = 0;
+    for (auto& r : roots) {
+        // Purely imaginary to round-off: the pair's real parts come out as +-1e-12.
+        const bool imaginary = r.omega.imag() != 0 && std::abs(r.omega.real()) <= 1e-9 * std::abs(r.omega.imag());
+        const bool keep = imaginary ? true : r.omega != 0.0 ? r.omega.real() > 0 : 2 * zeros_kept++ < zeros;
+        if (keep) kept.push_back(std::move(r));
+    }
+    roots = std::move(kept);
 }
 
 void sort_roots(std::vector<GyroRoot>& roots) {

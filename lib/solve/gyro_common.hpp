@@ -4,6 +4,8 @@
 #include "solve/pencil.hpp"
 
 #include <Eigen/SparseCholesky>
+#include <utility>
+#include <vector>
 
 namespace ew::solve::detail {
 
@@ -35,7 +37,21 @@ int found_count(const std::vector<GyroRoot>& roots, const GyroOptions& opt);
 
 void sort_roots(std::vector<GyroRoot>& roots);
 
-// True if two non-zero roots (sorted) are the same root found twice: equal to 1e-8 and
+// For roots that come in pairs omega, -omega with the same mode (GyroOptions::one_of_each_pair):
+// keeps Re omega > 0, every purely imaginary root (a divergence's growing and decaying
+// motions are two motions, not one), and half of the zero roots. `roots` sorted.
+void keep_one_of_each_pair(std::vector<GyroRoot>& roots);
+// The root keep_one_of_each_pair drops for sure (so it need not be refined).
+inline bool dropped_as_pair_member(const GyroRoot& r) { return r.omega.imag() == 0.0 && r.omega.real() < 0; }
+
+// Consecutive runs [first, last) of sorted non-zero roots whose neighbours agree to
+// rel_tol relative: the clusters of degenerate roots (zero roots are exact and apart). Two tolerances are used, for two
+// accuracies: kReducedClusterTol for roots of the reduced model (before Newton refinement)
+// and kCoincidentTol for roots accurate to GyroOptions::rel_tol (1e-7), equal to 1e-8.
+inline constexpr double kReducedClusterTol = 1e-6, kCoincidentTol = 1e-8;
+std::vector<std::pair<size_t, size_t>> coincident_runs(const std::vector<GyroRoot>& roots, double rel_tol);
+
+// True if two non-zero roots (sorted) are the same root found twice: coincident (kCoincidentTol) and
 // with the same mode (mass-weighted MAC > 0.5). A count that matches only thanks to a
 // duplicate proves nothing. Zero roots may legitimately repeat (Jordan blocks).
 bool has_duplicates(const std::vector<GyroRoot>& roots, const io::SparseReal& M);

@@ -60,8 +60,9 @@ struct GyroOptions {
     double rel_tol = 1e-7;       // wanted relative accuracy of each root (error estimate)
     double zero_band = 6.283185307179586;  // 1 Hz: accuracy scale of zero (rigid) roots
     // The roots come in +-omega pairs with the same mode (Model 3's harmonic 0, its own
-    // conjugate): the caller keeps Re omega >= 0, so only those are refined.
-    bool mirrored = false;
+    // conjugate): the solvers report one of each pair (detail::keep_one_of_each_pair) and
+    // refine only those; the Sturm certificate still counts both.
+    bool one_of_each_pair = false;
 };
 
 // Per-thread scratch (symbolic factorisations); one per worker.

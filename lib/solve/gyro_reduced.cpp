@@ -18,7 +18,6 @@ struct GyroscopicSolver::Impl {
     bool symmetric = false;
     Eigen::MatrixXd V;           // M-orthonormal basis
     Eigen::MatrixXd k, ks, gs;   // projections
-    Eigen::MatrixXd KV, KsV;     // full-model products with the basis (zero roots' residuals)
     Eigen::MatrixXd ops;         // [K V, Ks V, Gs V, M V]: every real root's residual in one product
     LLT Mllt;
     std::unique_ptr<QuadraticPencil> pencil;
@@ -28,6 +27,7 @@ struct GyroscopicSolver::Impl {
     void real_roots_in_full_model(const Eigen::MatrixXd& Y, double Omega, Eigen::VectorXd& w, std::vector<GyroRoot*>& out) const;
     bool is_zero_root(const Eigen::VectorXcd& z, double Omega, GyroRoot& r) const;
     void separate_degenerate_clusters(const Eigen::VectorXcd& ev, Eigen::MatrixXcd& Y, double Omega) const;
+    GyroSolution solve_all(double Omega, GyroWorkspace& ws) const;  // both members of +-omega pairs
     bool dense_roots_symmetric(double Omega, Eigen::VectorXcd& ev, Eigen::MatrixXcd& Y) const;
     void dense_roots_general(double Omega, Eigen::VectorXcd& ev, Eigen::MatrixXcd& Y) const;
     void refine(GyroRoot& r, double Omega, PencilFactorization& f, const std::vector<const Eigen::VectorXd*>& deflate) const;
@@ -95,10 +95,8 @@ void GyroscopicSolver::Impl::build_basis() {
     ops.middleCols(q, q) = *m.Ks * V;
     ops.middleCols(2 * q, q) = *m.Gs * V;
     ops.middleCols(3 * q, q) = M * V;
-    KV = ops.middleCols(0, q);
-    KsV = ops.middleCols(q, q);
-    k = V.transpose() * KV;
-    ks = V.transpose() * KsV;
+    k = V.transpose() * ops.middleCols(0, q);
+    ks = V.transpose() * ops.middleCols(q, q);
     gs = V.transpose() * ops.middleCols(2 * q, q);
     k = 0.5 * (k + k.transpose()).eval();
     gs = 0.5 * (gs + gs.transpose()).eval();
@@ -113,7 +111,8 @@ void GyroscopicSolver::Impl::build_basis() {
 // near a critical speed, has ||K0 x|| = |omega| ||(G - omega M) x||, far above that.)
 bool GyroscopicSolver::Impl::is_zero_root(const Eigen::VectorXcd& z, double Omega, GyroRoot& r) const {
     const Eigen::VectorXd y = real_form(z);
-    Eigen::VectorXd res = KV * y + (Omega * Omega) * (KsV * y);
+    const Eigen::Index q = V.cols();
+    Eigen::VectorXd res = ops.middleCols(0, q) * y + (Omega * Omega) * (ops.middleCols(q, q) * y);
     double rn = std::sqrt(std::max(0.0, res.dot(Mllt.solve(res))));
     if (rn > 1e-8 * opt.omega_max * opt.omega_max) return false;
     r.error_estimate = std::abs(r.omega);
@@ -129,7 +128,7 @@ bool GyroscopicSolver::Impl::is_zero_root(const Eigen::VectorXcd& z, double Omeg
 // a + b w - w^2 = 0 nearest the reduced value (stationary, so second order in the error of
 // x, where the dense value would carry the rounding of the reduced solve), and the
 // first-order error estimate ||P x||_{M^-1} / |x^T P' x| from the full-model residual.
-// The residuals of all roots are one product [KV KsV GsV MV] C: a matrix product runs
+// The residuals of all roots are one product ops C = [KV KsV GsV MV] C: a matrix product runs
 // several times faster than the same work as one matrix-vector product per root.
 void GyroscopicSolver::Impl::real_roots_in_full_model(const Eigen::MatrixXd& Y, double Omega, Eigen::VectorXd& w,
                                                       std::vector<GyroRoot*>& out) const {
@@ -205,7 +204,7 @@ void second_order_bounds(std::vector<GyroRoot>& roots, std::vector<std::pair<siz
 // Two wheels on one axle give pairs of real roots degenerate to 1e-10 (mirror images);
 // the dense non-symmetric eigen-solver then returns two nearly parallel vectors for them,
 // which is no basis of the pair's space. For every group of such roots (consecutive in
-// frequency within 1e-6, some two of them with |cos| > 0.5), the group's vectors are
+// frequency within kReducedClusterTol, some two of them with |cos| > 0.5), the group's vectors are
 // replaced by the eigenvectors of the symmetric P_r(w) = k0 + 2 Omega w gs - w^2 I, at the
 // group's mean w, of its k smallest |eigenvalues|: the near-null space of P_r there, an
 // orthonormal basis of the pair's modes. Each then gets its own Rayleigh root and residual
@@ -227,7 +226,7 @@ void GyroscopicSolver::Impl::separate_degenerate_clusters(const Eigen::VectorXcd
     while (start < real.size()) {
         size_t end = start + 1;
         while (end < real.size() && std::abs(ev[real[end]].real() - ev[real[end - 1]].real()) <=
-                                        1e-6 * std::abs(ev[real[end]].real()))
+                                        detail::kReducedClusterTol * std::abs(ev[real[end]].real()))
             ++end;
         const size_t n = end - start;
         bool parallel = false;
@@ -409,9 +408,7 @@ GyroscopicSolver::GyroscopicSolver(const GyroMatrices& m, const GyroOptions& opt
     impl_->symmetric = is_symmetric(*m.Ks) && is_symmetric(*m.K) && is_symmetric(*m.Gs);
     impl_->Mllt.compute(*m.M);
     impl_->pencil = std::make_unique<QuadraticPencil>(m);
-    if (impl_->Mllt.info() != Eigen::Success)
-        throw NumericalError("the mass matrix M is not positive definite: the matrices are damaged or not from "
-                             "assemble; rebuild them with assemble (a positive --rho)");
+    if (impl_->Mllt.info() != Eigen::Success) mass_not_positive_definite("the gyroscopic solver cannot run");
     impl_->build_basis();
 }
 
@@ -420,7 +417,13 @@ GyroscopicSolver::~GyroscopicSolver() = default;
 Eigen::Index GyroscopicSolver::basis_size() const { return impl_->V.cols(); }
 
 GyroSolution GyroscopicSolver::solve(double Omega, GyroWorkspace& ws) const {
-    const Impl& I = *impl_;
+    GyroSolution sol = impl_->solve_all(Omega, ws);
+    if (impl_->opt.one_of_each_pair) detail::keep_one_of_each_pair(sol.roots);
+    return sol;
+}
+
+GyroSolution GyroscopicSolver::Impl::solve_all(double Omega, GyroWorkspace& ws) const {
+    const Impl& I = *this;
     GyroSolution sol;
     sol.roots = I.reduced_roots(Omega);
     for (size_t i = 0; i < sol.roots.size(); ++i) {
@@ -429,12 +432,13 @@ GyroSolution GyroscopicSolver::solve(double Omega, GyroWorkspace& ws) const {
         // wander off to another root.
         bool real_root = r.omega.imag() == 0.0 && r.omega.real() != 0.0;
         double tol = I.opt.rel_tol * std::max(std::abs(r.omega.real()), I.opt.zero_band);
-        const bool kept = !(I.opt.mirrored && r.omega.real() < 0);
+        const bool kept = !(I.opt.one_of_each_pair && detail::dropped_as_pair_member(r));
         if (real_root && kept && I.symmetric && r.error_estimate > tol) {
             std::vector<const Eigen::VectorXd*> deflate;
             for (size_t j = 0; j < i; ++j) {
                 const GyroRoot& o = sol.roots[j];
-                if (o.omega.imag() == 0.0 && std::abs(o.omega.real() - r.omega.real()) <= 1e-6 * std::abs(r.omega.real()))
+                if (o.omega.imag() == 0.0 &&
+                    std::abs(o.omega.real() - r.omega.real()) <= detail::kReducedClusterTol * std::abs(r.omega.real()))
                     deflate.push_back(&o.x);
             }
             I.refine(r, Omega, ws.factor, deflate);
@@ -450,7 +454,9 @@ GyroSolution GyroscopicSolver::solve(double Omega, GyroWorkspace& ws) const {
         return sol;
     }
     // The basis missed something: the unreduced solver is slower but complete.
-    GyroSolution full = solve_full(I.m, Omega, I.opt);
+    GyroOptions all = I.opt;  // the certificate counts both members of each pair
+    all.one_of_each_pair = false;
+    GyroSolution full = solve_full(I.m, Omega, all);
     full.sturm_count = want;
     full.certified = detail::found_count(full.roots, I.opt) == want;
     return full;

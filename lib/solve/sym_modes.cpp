@@ -100,19 +100,20 @@ private:
 
 // Why shift-invert Lanczos failed, in words a user can act on. Spectra's own exceptions (a
 // failed tridiagonal eigen-solution, a breakdown) name its internals only; the usual cause
-// is a mass matrix that is not positive definite (a damaged or foreign container: assemble
-// only writes positive densities), which makes the M inner product of Lanczos indefinite.
-// Only run on the failure path: it factorises M once.
+// is a mass matrix that is not positive definite, which makes the M inner product of
+// Lanczos indefinite. Only run on the failure path: it factorises M once.
 [[noreturn]] void lanczos_failed(const io::SparseReal& M, const std::string& what) {
     Eigen::SimplicialLLT<io::SparseReal, Eigen::Lower, Eigen::AMDOrdering<int>> llt(M);
-    if (llt.info() != Eigen::Success)
-        throw NumericalError("the mass matrix M is not positive definite, so Lanczos cannot run (" + what +
-                             "): the matrices are damaged or not from assemble; rebuild them with assemble "
-                             "(a positive --rho)");
+    if (llt.info() != Eigen::Success) mass_not_positive_definite("Lanczos cannot run (" + what + ")");
     throw NumericalError("shift-invert Lanczos failed (" + what + "): try a lower --fmax or --count");
 }
 
 }  // namespace
+
+void mass_not_positive_definite(const std::string& stops) {
+    throw NumericalError("the mass matrix M is not positive definite, so " + stops +
+                         ": the matrices are damaged or not from assemble; rebuild them with assemble (a positive --rho)");
+}
 
 void normalise_sign(Eigen::Ref<Eigen::VectorXd> x) {
     Eigen::Index imax = 0;

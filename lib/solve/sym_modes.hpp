@@ -5,6 +5,7 @@
 #include "io/matfile.hpp"
 
 #include <Eigen/Dense>
+#include <string>
 
 namespace ew::solve {
 
@@ -30,6 +31,11 @@ SymModes lowest_modes(const io::SparseReal& K, const io::SparseReal& M, double l
 // holds at most about twice the modes asked for); the result is lowest_modes at it, cut.
 SymModes first_modes(const io::SparseReal& K, const io::SparseReal& M, int count,
                      Factorization f = Factorization::Auto);
+
+// The error for a mass matrix that is not positive definite, which no eigen-solver here can
+// use; `stops` says what it stopped. A container from assemble never has one (it writes
+// positive densities only): the matrices are damaged or foreign.
+[[noreturn]] void mass_not_positive_definite(const std::string& stops);
 
 // Makes eigenvectors canonical so that results are reproducible bit for bit: the
 // entry of largest magnitude (first such index) is made positive.
