@@ -35,6 +35,8 @@ find_package(Threads REQUIRED)
 find_package(GTest REQUIRED)
 find_package(assimp REQUIRED)
 find_path(SPECTRA_INCLUDE_DIR Spectra/GenEigsSolver.h REQUIRED)
+# LAPACK (Debian's alternative: OpenBLAS's, serial) for dense eigen-solutions of one band.
+find_package(LAPACK REQUIRED)
 
 include(GNUInstallDirs)
 set(EW_SHARE_SUBDIR ${CMAKE_INSTALL_DATADIR}/eulerwheel)
@@ -43,7 +45,7 @@ set(EW_SHARE_SUBDIR ${CMAKE_INSTALL_DATADIR}/eulerwheel)
 file(GLOB_RECURSE EW_LIB_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/lib/*.cpp)
 add_library(eulerwheel STATIC ${EW_LIB_SOURCES})
 target_include_directories(eulerwheel PUBLIC ${CMAKE_SOURCE_DIR}/lib ${SPECTRA_INCLUDE_DIR})
-target_link_libraries(eulerwheel PUBLIC Eigen3::Eigen CGAL::CGAL ZLIB::ZLIB Threads::Threads)
+target_link_libraries(eulerwheel PUBLIC Eigen3::Eigen CGAL::CGAL ZLIB::ZLIB Threads::Threads ${LAPACK_LIBRARIES})
 target_link_libraries(eulerwheel PRIVATE assimp::assimp)
 # CHOLMOD (SuiteSparse) for the sparse Cholesky factorisations of the 3-D model.
 find_library(CHOLMOD_LIBRARY cholmod REQUIRED)

@@ -67,7 +67,7 @@ void put_axi_modes(io::MatFile& f, const AxiModes& modes, const models::AxiMatri
     f.set("model", std::string("axi"));
     f.set("fmax_hz", io::scalar_value(modes.fmax_hz));
     put_mode_table(f, rows);
-    f.set("X", X);
+    f.set("X", std::move(X));
     f.set("M", m.M);
     mesh::put_section_mesh(f, m.mesh, "mesh_");
 }

@@ -45,11 +45,17 @@ FrameMatrices frame_matrices(const models::AxiMatrices& m, int h, Frame frame) {
 // the solver resolves) are any mix of the mirror-symmetric and antisymmetric shapes; each
 // such cluster of real roots is M-orthonormalised and turned into parity shapes, as the
 // modes at rest are (split_mirror_clusters), so that the wheels' parity is a label and
-// not chance. Nothing happens for a single wheel.
+// not chance. The zero roots (rigid motions: turning and axial shift, lateral shift) are
+// such a cluster too. Nothing happens for a single wheel.
 void mirror_parity(const AxiModeLabeller& label, const io::SparseReal& M, std::vector<solve::GyroRoot>& roots) {
     const WheelsetParts* parts = label.wheelset();
     if (!parts) return;
-    for (const auto& [first, last] : solve::detail::coincident_runs(roots, solve::detail::kCoincidentTol)) {
+    auto clusters = solve::detail::coincident_runs(roots, solve::detail::kCoincidentTol);
+    const auto zero = std::find_if(roots.begin(), roots.end(), [](const solve::GyroRoot& r) { return r.omega == 0.0; });
+    const auto zero_end = std::find_if(zero, roots.end(), [](const solve::GyroRoot& r) { return r.omega != 0.0; });
+    if (zero_end - zero >= 2)
+        clusters.emplace_back(static_cast<size_t>(zero - roots.begin()), static_cast<size_t>(zero_end - roots.begin()));
+    for (const auto& [first, last] : clusters) {
         bool real = true;
         for (size_t k = first; k < last; ++k) real = real && roots[k].omega.imag() == 0;
         if (!real) continue;
@@ -125,46 +131,53 @@ CampbellResult campbell_axi(const models::AxiMatrices& m, const CampbellSpec& sp
     // Workspaces are not copyable (they hold factorisations): one per worker and harmonic.
     std::vector<std::unique_ptr<solve::GyroWorkspace[]>> ws(workers);
     for (auto& w : ws) w = std::make_unique<solve::GyroWorkspace[]>(nh);
+    // Each point's roots are expanded, parity-split and labelled by the worker that found
+    // them; the points are joined in (speed, harmonic) order, whatever the thread count.
+    const AxiModeLabeller label(m.mesh, m.M);
     std::vector<solve::GyroSolution> sol(static_cast<size_t>(ns) * nh);
+    std::vector<std::vector<CampbellRoot>> found(sol.size());
     Progress sweep("campbell: speeds x harmonics", static_cast<long>(ns) * nh);
     parallel_for(ns * nh, workers, [&](int task, int worker) {
-        int s = task / nh, i = task % nh;
-        sol[task] = spec.full_solver ? solve::solve_full(gm[i], spec.Omega[s], harmonic_options(hs[i]))
-                                     : solvers[i]->solve(spec.Omega[s], ws[worker][i]);
+        const int s = task / nh, i = task % nh, h = hs[i];
+        solve::GyroSolution& g = sol[task];
+        g = spec.full_solver ? solve::solve_full(gm[i], spec.Omega[s], harmonic_options(h))
+                             : solvers[i]->solve(spec.Omega[s], ws[worker][i]);
+        std::vector<solve::GyroRoot>& roots = g.roots;
+        if (!ax[i].trivial)
+            for (size_t k = 0; k < roots.size(); ++k) {
+                roots[k].x = ax[i].T * roots[k].x;
+                solve::normalise_sign(roots[k].x);
+            }
+        mirror_parity(label, m.M, roots);
+        for (size_t k = 0; k < roots.size(); ++k) {
+            CampbellRoot r;
+            r.speed = s;
+            r.h = h;
+            r.omega = roots[k].omega;
+            r.error_hz = units::rad_to_hz(roots[k].error_estimate);
+            double f = r.freq_hz();
+            r.direction = (h == 0 || f < kRigidHz) ? kStanding : (r.omega.real() > 0 ? kForward : kBackward);
+            r.label = label(roots[k].x, f, kRigidHz, h);
+            if (spec.keep_vectors) r.x = std::move(roots[k].x);
+            found[task].push_back(std::move(r));
+        }
+        roots.clear();
         sweep.step();
     });
     sweep.finish();
 
-    const AxiModeLabeller label(m.mesh, m.M);
     CampbellResult out = empty_campbell(spec);
-    for (int s = 0; s < ns; ++s)
-        for (int i = 0; i < nh; ++i) {
-            const int h = hs[i];
-            solve::GyroSolution& g = sol[static_cast<size_t>(s) * nh + i];
-            ++out.points;
-            out.certified_points += g.certified ? 1 : 0;
-            out.full_solver_points += g.used_full_solver ? 1 : 0;
-            out.refined_roots += g.refined;
-            std::vector<solve::GyroRoot>& roots = g.roots;
-            if (!ax[i].trivial)
-                for (size_t k = 0; k < roots.size(); ++k) {
-                    roots[k].x = ax[i].T * roots[k].x;
-                    solve::normalise_sign(roots[k].x);
-                }
-            mirror_parity(label, m.M, roots);
-            for (size_t k = 0; k < roots.size(); ++k) {
-                CampbellRoot r;
-                r.speed = s;
-                r.h = h;
-                r.omega = roots[k].omega;
-                r.error_hz = units::rad_to_hz(roots[k].error_estimate);
-                double f = r.freq_hz();
-                r.direction = (h == 0 || f < kRigidHz) ? kStanding : (r.omega.real() > 0 ? kForward : kBackward);
-                r.label = label(roots[k].x, f, kRigidHz, h);
-                if (spec.keep_vectors) r.x = std::move(roots[k].x);
-                out.roots.push_back(std::move(r));
-            }
-        }
+    size_t total = 0;
+    for (const auto& f : found) total += f.size();
+    out.roots.reserve(total);
+    for (size_t t = 0; t < sol.size(); ++t) {
+        const solve::GyroSolution& g = sol[t];
+        ++out.points;
+        out.certified_points += g.certified ? 1 : 0;
+        out.full_solver_points += g.used_full_solver ? 1 : 0;
+        out.refined_roots += g.refined;
+        for (auto& r : found[t]) out.roots.push_back(std::move(r));
+    }
     return out;
 }
 

@@ -85,7 +85,7 @@ void put_campbell(io::MatFile& f, const CampbellResult& r, const models::AxiMatr
     f.set("kinematics", std::string(models::to_string(m.kinematics)));
     f.set("R0", io::scalar_value(m.mesh.R0));
     Eigen::MatrixXd X = campbell_vectors(r, m.M.rows(), false);
-    if (X.cols() == static_cast<Eigen::Index>(r.roots.size()) && X.cols() > 0) f.set("X", X);
+    if (X.cols() == static_cast<Eigen::Index>(r.roots.size()) && X.cols() > 0) f.set("X", std::move(X));
     f.set("M", m.M);
     mesh::put_section_mesh(f, m.mesh, "mesh_");
 }

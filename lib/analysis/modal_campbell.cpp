@@ -38,7 +38,7 @@ void put_modal_campbell(io::MatFile& f, const CampbellResult& r, const models::M
     const Eigen::Index k = m.size();
     Eigen::MatrixXd X = campbell_vectors(r, k, false);
     if (X.cols() == static_cast<Eigen::Index>(r.roots.size()) && X.cols() > 0) {
-        f.set("X", X);
+        f.set("X", std::move(X));
         f.set("Xi", campbell_vectors(r, k, true));
     }
 }

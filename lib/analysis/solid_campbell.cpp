@@ -95,7 +95,7 @@ void put_solid_campbell(io::MatFile& f, const CampbellResult& r, const models::F
     const Eigen::Index n = m.M.rows();
     Eigen::MatrixXd X = campbell_vectors(r, n, false);
     if (X.cols() == static_cast<Eigen::Index>(r.roots.size()) && X.cols() > 0) {
-        f.set("X", X);
+        f.set("X", std::move(X));
         f.set("Xi", campbell_vectors(r, n, true));
     }
     f.set("M", m.M);

@@ -882,6 +882,18 @@ void MatFile::set(const std::string& name, Value v) {
             move_into(var.value, v);
             return;
         }
+    // Eigen 3.4's SparseMatrix has no move constructor, so neither has Value: a growing
+    // std::vector would copy every variable held (a Campbell container's 260 MB of mode
+    // shapes, measured). Grow by hand, moving each value across.
+    if (vars_.size() == vars_.capacity()) {
+        std::vector<Variable> grown;
+        grown.reserve(std::max<size_t>(16, 2 * vars_.capacity()));
+        for (auto& var : vars_) {
+            grown.push_back({std::move(var.name), Value()});
+            move_into(grown.back().value, var.value);
+        }
+        vars_.swap(grown);
+    }
     vars_.push_back({name, Value()});
     move_into(vars_.back().value, v);
 }

@@ -105,15 +105,27 @@ bool has_duplicates(const std::vector<GyroRoot>& roots, const io::SparseReal& M)
     return false;
 }
 
-void keep_one_of_each_pair(std::vector<GyroRoot>& roots) {
+void keep_one_of_each_pair(std::vector<GyroRoot>& roots, const io::SparseReal& M) {
     size_t zeros = 0;
     for (const auto& r : roots) zeros += r.omega == 0.0 ? 1 : 0;
     std::vector<GyroRoot> kept;
-    size_t zeros_kept = 0;
+    std::vector<Eigen::VectorXd> rigid;  // M-orthonormal basis of the kept zero roots' modes
+    auto independent = [&](const Eigen::VectorXd& x) {
+        Eigen::VectorXd v = x;
+        const double n0 = std::sqrt(std::max(0.0, v.dot(M * v)));
+        for (int pass = 0; pass < 2; ++pass)
+            for (const auto& b : rigid) v -= b.dot(M * v) * b;
+        const double n1 = std::sqrt(std::max(0.0, v.dot(M * v)));
+        if (!(n1 > 1e-3 * n0)) return false;
+        rigid.push_back(v / n1);
+        return true;
+    };
     for (auto& r : roots) {
         // Purely imaginary to round-off: the pair's real parts come out as +-1e-12.
         const bool imaginary = r.omega.imag() != 0 && std::abs(r.omega.real()) <= 1e-9 * std::abs(r.omega.imag());
-        const bool keep = imaginary ? true : r.omega != 0.0 ? r.omega.real() > 0 : 2 * zeros_kept++ < zeros;
+        const bool keep = imaginary               ? true
+                          : r.omega != 0.0        ? r.omega.real() > 0
+                          : 2 * rigid.size() < zeros && independent(r.x);
         if (keep) kept.push_back(std::move(r));
     }
     roots = std::move(kept);

@@ -39,8 +39,10 @@ void sort_roots(std::vector<GyroRoot>& roots);
 
 // For roots that come in pairs omega, -omega with the same mode (GyroOptions::one_of_each_pair):
 // keeps Re omega > 0, every purely imaginary root (a divergence's growing and decaying
-// motions are two motions, not one), and half of the zero roots. `roots` sorted.
-void keep_one_of_each_pair(std::vector<GyroRoot>& roots);
+// motions are two motions, not one), and half of the zero roots: as many as there are
+// independent rigid motions among them (M-independent modes, the first of each found; the
+// pairs of a zero root need not come out next to each other). `roots` sorted.
+void keep_one_of_each_pair(std::vector<GyroRoot>& roots, const io::SparseReal& M);
 // The root keep_one_of_each_pair drops for sure (so it need not be refined).
 inline bool dropped_as_pair_member(const GyroRoot& r) { return r.omega.imag() == 0.0 && r.omega.real() < 0; }
 

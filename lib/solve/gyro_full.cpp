@@ -82,7 +82,7 @@ GyroSolution solve_full(const GyroMatrices& m, double Omega, const GyroOptions& 
         // farthest lies outside it.
         if (farthest > wmax + std::abs(sigma) || nev >= 2 * n - 3) {
             detail::sort_roots(roots);
-            if (opt.one_of_each_pair) detail::keep_one_of_each_pair(roots);
+            if (opt.one_of_each_pair) detail::keep_one_of_each_pair(roots, *m.M);
             sol.roots = std::move(roots);
             return sol;
         }

@@ -1,9 +1,11 @@
 // Rayleigh-Ritz gyroscopic solver with full-model verification (see gyro_qep.hpp).
 #include "core/errors.hpp"
+#include "solve/dense_sym_band.hpp"
 #include "solve/gyro_common.hpp"
 #include "solve/sym_modes.hpp"
 
 #include <Eigen/Eigenvalues>
+#include <Eigen/QR>
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -18,7 +20,10 @@ struct GyroscopicSolver::Impl {
     bool symmetric = false;
     Eigen::MatrixXd V;           // M-orthonormal basis
     Eigen::MatrixXd k, ks, gs;   // projections
-    Eigen::MatrixXd ops;         // [K V, Ks V, Gs V, M V]: every real root's residual in one product
+    // Every residual of the full model at a vector of the basis is P(omega) V y = ops c with
+    // ops = [K V, Ks V, Gs V, M V] and c = (y, Omega^2 y, 2 Omega omega y, -omega^2 y); its
+    // M^-1 norm is |res_r c|, res_r the R factor of L^-1 P ops (M = P^T L L^T P).
+    Eigen::MatrixXd res_r;
     LLT Mllt;
     std::unique_ptr<QuadraticPencil> pencil;
 
@@ -72,25 +77,46 @@ void GyroscopicSolver::Impl::build_basis() {
     const io::SparseReal& M = *m.M;
     const double wb = opt.basis_factor * opt.omega_max;
     SymModes modes = lowest_modes(K, M, wb * wb);
-    // Modal-truncation augmentation: the static response of the modes in (and just above)
-    // the band to the speed-dependent terms carries what the truncated modes would add.
+    // Modal-truncation augmentation: the response of the modes in (and just above) the band
+    // to the speed-dependent terms, (K - s M)^-1 (Gs x_j) and (K - s M)^-1 (Ks x_j), carries
+    // what the truncated modes (above basis_factor x omega_max) would add to mode j. The
+    // right sides are first freed of the kept modes (which the basis has exactly), so the
+    // vectors hold only the truncated part. Their true weights are 1 / (lambda_c - lambda_j);
+    // a shift s gives 1 / (lambda_c - s), off by |lambda_j - s| / (lambda_c - s). Each mode
+    // takes the nearer of two shifts: static (just below the rigid modes) for the lower
+    // modes, (0.8 omega_max)^2 for the upper ones, whose static vectors left a first-order
+    // error growing as Omega^2 (the wheelset's h = 0 mode near 3.9 kHz needed Newton
+    // refinement at most speeds).
     const double sigma = -1e-2 * opt.omega_max * opt.omega_max;
     io::SparseReal Ksh = K - sigma * M;
     LLT llt(Ksh);
     if (llt.info() != Eigen::Success) throw NumericalError("K - sigma M not positive definite while building the basis");
+    const double sigma_up = std::pow(0.8 * opt.omega_max, 2);
+    PencilFactorization upper;  // K - sigma_up M (indefinite)
+    bool have_upper = true;
+    try {
+        upper.factorize(*pencil, 0.0, std::sqrt(sigma_up));
+    } catch (const NumericalError&) {
+        have_upper = false;  // sigma_up is an eigenvalue to working precision: static vectors only
+    }
+    auto truncated_response = [&](const Eigen::VectorXd& f, double lambda) -> Eigen::VectorXd {
+        const Eigen::VectorXd r = f - M * (modes.X * (modes.X.transpose() * f));
+        const bool up = have_upper && std::abs(lambda - sigma_up) < std::abs(lambda - sigma);
+        return up ? upper.solve(r) : Eigen::VectorXd(llt.solve(r));
+    };
     std::vector<Eigen::VectorXd> aug;
     const double wa2 = std::pow(1.25 * opt.omega_max, 2);
     for (Eigen::Index j = 0; j < modes.lambda.size(); ++j) {
         if (modes.lambda[j] > wa2) break;
-        aug.push_back(llt.solve(*m.Gs * modes.X.col(j)));
-        aug.push_back(llt.solve(*m.Ks * modes.X.col(j)));
+        aug.push_back(truncated_response(*m.Gs * modes.X.col(j), modes.lambda[j]));
+        aug.push_back(truncated_response(*m.Ks * modes.X.col(j), modes.lambda[j]));
     }
     Eigen::MatrixXd A(K.rows(), modes.X.cols() + static_cast<Eigen::Index>(aug.size()));
     A.leftCols(modes.X.cols()) = modes.X;
     for (size_t j = 0; j < aug.size(); ++j) A.col(modes.X.cols() + static_cast<Eigen::Index>(j)) = aug[j];
     V = m_orthonormalise(A, M);
     const Eigen::Index q = V.cols();
-    ops.resize(K.rows(), 4 * q);
+    Eigen::MatrixXd ops(K.rows(), 4 * q);
     ops.middleCols(0, q) = K * V;
     ops.middleCols(q, q) = *m.Ks * V;
     ops.middleCols(2 * q, q) = *m.Gs * V;
@@ -98,6 +124,11 @@ void GyroscopicSolver::Impl::build_basis() {
     k = V.transpose() * ops.middleCols(0, q);
     ks = V.transpose() * ops.middleCols(q, q);
     gs = V.transpose() * ops.middleCols(2 * q, q);
+    // Householder QR is backward stable, so |res_r c| carries the same rounding as the
+    // product ops c it stands for (eps |ops| |c|), at 4q instead of N rows per root.
+    const Eigen::MatrixXd B = Mllt.matrixL().solve(Mllt.permutationP() * ops);
+    const Eigen::HouseholderQR<Eigen::MatrixXd> qr(B);
+    res_r = qr.matrixQR().topRows(std::min(B.rows(), B.cols())).triangularView<Eigen::Upper>();
     k = 0.5 * (k + k.transpose()).eval();
     gs = 0.5 * (gs + gs.transpose()).eval();
     if (symmetric) ks = 0.5 * (ks + ks.transpose()).eval();
@@ -112,8 +143,7 @@ void GyroscopicSolver::Impl::build_basis() {
 bool GyroscopicSolver::Impl::is_zero_root(const Eigen::VectorXcd& z, double Omega, GyroRoot& r) const {
     const Eigen::VectorXd y = real_form(z);
     const Eigen::Index q = V.cols();
-    Eigen::VectorXd res = ops.middleCols(0, q) * y + (Omega * Omega) * (ops.middleCols(q, q) * y);
-    double rn = std::sqrt(std::max(0.0, res.dot(Mllt.solve(res))));
+    const double rn = (res_r.leftCols(q) * y + (Omega * Omega) * (res_r.middleCols(q, q) * y)).norm();
     if (rn > 1e-8 * opt.omega_max * opt.omega_max) return false;
     r.error_estimate = std::abs(r.omega);
     r.omega = 0.0;
@@ -128,8 +158,7 @@ bool GyroscopicSolver::Impl::is_zero_root(const Eigen::VectorXcd& z, double Omeg
 // a + b w - w^2 = 0 nearest the reduced value (stationary, so second order in the error of
 // x, where the dense value would carry the rounding of the reduced solve), and the
 // first-order error estimate ||P x||_{M^-1} / |x^T P' x| from the full-model residual.
-// The residuals of all roots are one product ops C = [KV KsV GsV MV] C: a matrix product runs
-// several times faster than the same work as one matrix-vector product per root.
+// The residual norms of all roots are one product res_r C (see res_r).
 void GyroscopicSolver::Impl::real_roots_in_full_model(const Eigen::MatrixXd& Y, double Omega, Eigen::VectorXd& w,
                                                       std::vector<GyroRoot*>& out) const {
     const Eigen::Index q = Y.rows(), m = Y.cols();
@@ -150,12 +179,11 @@ void GyroscopicSolver::Impl::real_roots_in_full_model(const Eigen::MatrixXd& Y, 
         C.block(2 * q, j, q, 1) = (2.0 * Omega * w[j]) * Y.col(j);
         C.block(3 * q, j, q, 1) = -(w[j] * w[j]) * Y.col(j);
     }
-    const Eigen::MatrixXd R = ops * C;
-    const Eigen::MatrixXd Minv_R = Mllt.solve(R);
+    const Eigen::MatrixXd R = res_r * C;
     const Eigen::MatrixXd X = V * Y;
     for (Eigen::Index j = 0; j < m; ++j) {
         GyroRoot& r = *out[static_cast<size_t>(j)];
-        const double rn = std::sqrt(std::max(0.0, R.col(j).dot(Minv_R.col(j))));
+        const double rn = R.col(j).norm();
         r.omega = w[j];
         r.error_estimate = slope[j] > 0 ? rn / slope[j] : std::numeric_limits<double>::infinity();
         r.x = X.col(j);
@@ -280,12 +308,14 @@ bool GyroscopicSolver::Impl::dense_roots_symmetric(double Omega, Eigen::VectorXc
     A.topRightCorner(q, q) = L.transpose();
     A.bottomLeftCorner(q, q) = L;
     A.bottomRightCorner(q, q) = (2.0 * Omega / sc) * gs;
-    Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> es(A);
-    if (es.info() != Eigen::Success) return false;
-    ev = (es.eigenvalues() * sc).cast<std::complex<double>>();
-    Y.resize(q, 2 * q);
-    for (Eigen::Index i = 0; i < 2 * q; ++i) {
-        const auto u = es.eigenvectors().col(i).head(q), v = es.eigenvectors().col(i).tail(q);
+    // Vectors only where reduced_roots reads them (|omega| <= omega_max (1 + 1e-6)), with a margin.
+    const double band = 1 + 2e-6;
+    const BandEigen es = sym_eigen_band(A, -band, band);
+    ev = (es.values * sc).cast<std::complex<double>>();
+    Y = Eigen::MatrixXcd::Zero(q, 2 * q);
+    for (Eigen::Index k = 0; k < es.vectors.cols(); ++k) {
+        const Eigen::Index i = es.first + k;
+        const auto u = es.vectors.col(k).head(q), v = es.vectors.col(k).tail(q);
         const bool zero = std::abs(ev[i]) < opt.zero_band && v.norm() < 1e-6 * u.norm();
         Y.col(i) = (zero ? Eigen::VectorXd(u) : Eigen::VectorXd(v)).cast<std::complex<double>>();
     }
@@ -418,7 +448,7 @@ Eigen::Index GyroscopicSolver::basis_size() const { return impl_->V.cols(); }
 
 GyroSolution GyroscopicSolver::solve(double Omega, GyroWorkspace& ws) const {
     GyroSolution sol = impl_->solve_all(Omega, ws);
-    if (impl_->opt.one_of_each_pair) detail::keep_one_of_each_pair(sol.roots);
+    if (impl_->opt.one_of_each_pair) detail::keep_one_of_each_pair(sol.roots, *impl_->m.M);
     return sol;
 }
 
