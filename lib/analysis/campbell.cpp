@@ -3,6 +3,7 @@
 #include "analysis/axi_modes.hpp"
 #include "analysis/wheelset_labels.hpp"
 #include "core/errors.hpp"
+#include "core/memory_budget.hpp"
 #include "core/parallel.hpp"
 #include "core/progress.hpp"
 #include "core/units.hpp"
@@ -127,6 +128,10 @@ CampbellResult campbell_axi(const models::AxiMatrices& m, const CampbellSpec& sp
         });
     }
 
+    double basis_bytes = 0;  // each harmonic's basis V (N x q), kept for the whole sweep
+    for (int i = 0; i < nh; ++i)
+        if (solvers[i]) basis_bytes += 8.0 * static_cast<double>(gm[i].M->rows()) * static_cast<double>(solvers[i]->basis_size());
+    const MemoryBudget::Hold bases_held = process_memory_budget().hold(basis_bytes, "harmonic bases");
     const int workers = std::max(1, std::min(spec.threads, ns * nh));
     // Workspaces are not copyable (they hold factorisations): one per worker and harmonic.
     std::vector<std::unique_ptr<solve::GyroWorkspace[]>> ws(workers);
@@ -137,7 +142,7 @@ CampbellResult campbell_axi(const models::AxiMatrices& m, const CampbellSpec& sp
     std::vector<solve::GyroSolution> sol(static_cast<size_t>(ns) * nh);
     std::vector<std::vector<CampbellRoot>> found(sol.size());
     Progress sweep("campbell: speeds x harmonics", static_cast<long>(ns) * nh);
-    parallel_for(ns * nh, workers, [&](int task, int worker) {
+    auto point = [&](int task, int worker) {
         const int s = task / nh, i = task % nh, h = hs[i];
         solve::GyroSolution& g = sol[task];
         g = spec.full_solver ? solve::solve_full(gm[i], spec.Omega[s], harmonic_options(h))
@@ -163,7 +168,20 @@ CampbellResult campbell_axi(const models::AxiMatrices& m, const CampbellSpec& sp
         }
         roots.clear();
         sweep.step();
-    });
+    };
+    // The first speed's points first: their root count, times the speeds, sizes the result
+    // (the mode shapes: the result's and the container's copy) before the sweep allocates it.
+    // A root count varies little with the speed (backward waves entering the band, forward
+    // ones leaving it); a quarter is added for that.
+    parallel_for(nh, workers, point);
+    size_t first_roots = 0;
+    for (int i = 0; i < nh; ++i) first_roots += found[static_cast<size_t>(i)].size();
+    const double shapes = spec.keep_vectors ? 2.0 * 8.0 * static_cast<double>(m.M.rows()) : 0.0;
+    const double per_root = sizeof(CampbellRoot) + shapes;
+    MemoryBudget::Hold result = process_memory_budget().hold(
+        1.25 * static_cast<double>(first_roots) * ns * per_root, spec.keep_vectors ? "roots and their mode shapes" : "roots");
+    process_memory_budget().require({}, "ask for fewer speeds or a lower --fmax, or write --tsv (no mode shapes)");
+    parallel_for(ns * nh - nh, workers, [&](int task, int worker) { point(task + nh, worker); });
     sweep.finish();
 
     CampbellResult out = empty_campbell(spec);

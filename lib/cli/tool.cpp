@@ -10,6 +10,7 @@
 #include "core/progress.hpp"
 #include "core/version.hpp"
 
+#include <algorithm>
 #include <cerrno>
 #include <cmath>
 #include <cstring>
@@ -370,6 +371,25 @@ std::string help_text(const Spec& spec) {
     return h.str();
 }
 
+namespace {
+// With -v: the largest memory estimate the run checked (its parts, largest first) beside the
+// peak it resided at, so that every run shows how good its --max-memory estimate was.
+void report_memory(const Context& ctx) {
+    std::vector<MemoryItem> parts = process_memory_budget().estimated_peak();
+    std::stable_sort(parts.begin(), parts.end(), [](const MemoryItem& a, const MemoryItem& b) { return a.bytes > b.bytes; });
+    double total = 0;
+    std::string list;
+    for (const MemoryItem& i : parts) {
+        if (i.bytes <= 0) continue;
+        total += i.bytes;
+        if (list.size() < 160) list += (list.empty() ? "" : ", ") + i.what + " ~ " + format_bytes(i.bytes);
+    }
+    const std::uint64_t rss = peak_resident_bytes();
+    ctx.detail("memory: estimated peak " + (total > 0 ? format_bytes(total) + " (" + list + ")" : std::string("none made")) +
+               ", peak resident " + (rss > 0 ? format_bytes(static_cast<double>(rss)) : std::string("unknown")));
+}
+}  // namespace
+
 int run(int argc, char** argv, const Spec& spec, const std::function<void(Context&)>& body) {
     return run(argc, argv, spec, std::function<int(Context&)>([&](Context& ctx) {
                    body(ctx);
@@ -399,7 +419,9 @@ int run(int argc, char** argv, const Spec& spec, const std::function<int(Context
         Context ctx(spec, std::move(args), command);
         // Progress is for a person at a terminal: never in a log file or a pipe, nor with -q.
         set_progress_enabled(isatty(STDERR_FILENO) && !ctx.quiet());
-        return body(ctx);
+        const int status = body(ctx);
+        report_memory(ctx);
+        return status;
     } catch (const UsageError& e) {
         progress_interrupt();
         std::cerr << tool << ": error: " << e.what() << "\n";

@@ -18,16 +18,28 @@ void MemoryBudget::set_limit(double limit_bytes, std::string origin) {
     origin_ = std::move(origin);
 }
 
+void MemoryBudget::note_total(const std::vector<MemoryItem>& all, double total) const {
+    if (total <= peak_) return;
+    peak_ = total;
+    peak_items_ = all;
+}
+
+std::vector<MemoryItem> MemoryBudget::estimated_peak() const {
+    std::lock_guard<std::mutex> lock(mutex_);
+    return peak_items_;
+}
+
 void MemoryBudget::require(const std::vector<MemoryItem>& items, const std::string& advice) const {
     std::vector<MemoryItem> all;
+    double total = 0;
     {
         std::lock_guard<std::mutex> lock(mutex_);
-        if (limit_ <= 0) return;
         for (const Held& h : held_) all.push_back(h.item);
+        all.insert(all.end(), items.begin(), items.end());
+        for (const MemoryItem& i : all) total += std::max(0.0, i.bytes);
+        note_total(all, total);
+        if (limit_ <= 0) return;
     }
-    all.insert(all.end(), items.begin(), items.end());
-    double total = 0;
-    for (const MemoryItem& i : all) total += std::max(0.0, i.bytes);
     if (total <= limit_) return;
     // The largest parts first: they are what to act on.
     std::stable_sort(all.begin(), all.end(), [](const MemoryItem& a, const MemoryItem& b) { return a.bytes > b.bytes; });
@@ -44,6 +56,10 @@ MemoryBudget::Hold MemoryBudget::hold(double bytes, std::string what) const {
     std::lock_guard<std::mutex> lock(mutex_);
     const std::uint64_t id = next_id_++;
     held_.push_back({id, {std::move(what), bytes}});
+    std::vector<MemoryItem> all;
+    double total = 0;
+    for (const Held& h : held_) all.push_back(h.item), total += std::max(0.0, h.item.bytes);
+    note_total(all, total);
     return Hold(this, id);
 }
 

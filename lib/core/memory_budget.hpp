@@ -61,7 +61,12 @@ public:
     };
     [[nodiscard]] Hold hold(double bytes, std::string what) const;
 
+    // The largest total any require() or hold() of this run has counted, with its parts (the
+    // estimate a run's peak resident memory is compared with: tools print both with -v).
+    std::vector<MemoryItem> estimated_peak() const;
+
 private:
+    void note_total(const std::vector<MemoryItem>& all, double total) const;  // mutex_ held
     double limit_ = 0;
     std::string origin_;
     mutable std::mutex mutex_;
@@ -71,6 +76,8 @@ private:
     };
     mutable std::vector<Held> held_;
     mutable std::uint64_t next_id_ = 1;
+    mutable double peak_ = 0;
+    mutable std::vector<MemoryItem> peak_items_;
 };
 
 // The budget of this process: the tool driver sets its limit from --max-memory; solvers

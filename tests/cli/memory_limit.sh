@@ -52,6 +52,18 @@ expect_exit 2 'needs about [0-9]+ MB \(eigenvectors ~ [0-9]+ MB, Lanczos basis ~
     modes -n 1500 --max-memory 100M -i f3.mat -o out.mat
 no_file out.mat
 
+# campbell: the matrices fit, the roots' mode shapes do not (sized from the first speed's
+# roots, before the other 300 speeds are solved); the table (--tsv) and a container without
+# the shapes pass under the same limit, and -v sets the estimate beside the peak resident.
+expect_exit 2 'needs about [0-9.]+ MB \(roots and their mode shapes ~ [0-9.]+ MB, .*\), more than --max-memory 10 MB; ask for fewer speeds' -- \
+    campbell --speed 0:300:1 --max-memory 10M -i axi.mat -o out.mat
+no_file out.mat
+run_ok "campbell --tsv under the limit its mode shapes exceed" -- campbell --speed 0:300:1 --max-memory 10M --tsv -i axi.mat
+run_ok "campbell --no-vectors under that limit" -- campbell --speed 0:300:1 --max-memory 10M --no-vectors -i axi.mat -o nv.mat
+run_ok "campbell -v" -- campbell -v --speed 0:300:1 -i axi.mat -o shapes.mat
+grep -Eq '^campbell: memory: estimated peak [0-9.]+ MB \(roots and their mode shapes ~ [0-9.]+ MB, .*\), peak resident [0-9.]+ MB$' run.err &&
+    pass || { fail "campbell -v: no estimate beside the peak resident"; show run.err; }
+
 # Sizes: units accepted, nonsense refused in one line.
 for bad in 0 -5G 12X G 1.5.2G; do
     expect_exit 2 "--max-memory: expected a size such as 500M, 8G or 1.5GB, got '$bad'" -- \

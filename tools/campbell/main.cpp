@@ -119,7 +119,8 @@ int main(int argc, char** argv) {
         cs.threads = ctx.threads();
         cs.basis_factor = a.given("basis-factor") ? a.real("basis-factor", 1.2, 10.0) : (fe3d ? 2.0 : 3.0);
         cs.full_solver = a.flag("full");
-        cs.keep_vectors = !a.flag("no-vectors") || a.flag("table");
+        // The TSV table has no mode shapes; Table 1 reads them.
+        cs.keep_vectors = a.flag("table") || (!a.flag("no-vectors") && !a.flag("tsv"));
         if (fe3d) cs.rel_tol = 1e-6;
         cs.coupling_tol = a.real("coupling-tol", 0.0, 0.1);
 
