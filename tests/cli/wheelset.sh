@@ -87,6 +87,13 @@ frf -i wsax.mat --f 50:200 --loss 'axle-bend=1e-2' > /dev/null 2> err.txt; rc=$?
 run_ok "campbell wheelset" -- campbell -i wsax.mat --speed 0:300:300 --fmax 300 --tsv -o c.tsv
 n=$(awk 'NR > 1 && $1 + 0 == 300 && $3 == 1 && ($5 < 0 ? -$5 : $5) < 1e-3' c.tsv | wc -l)
 [ "$n" -ge 2 ] && pass || fail "h=1 at 300 km/h: $n roots at 0 Hz, expected the translation (>= 2)"
+# h = 0 keeps one root per rigid motion, whose mirror parity is known: the turning
+# (0, r, 0) is symmetric about the mid-plane, the axial shift (0, 0, 1) antisymmetric (the
+# mirror flips V_z). At rest and at 300 km/h: exactly one of each.
+for v in 0 300; do
+    got=$(awk -F'\t' -v v="$v" 'NR > 1 && $1 + 0 == v && $3 == 0 && $8 == "rigid" { print $10 }' c.tsv | sort | tr '\n' ' ')
+    [ "$got" = "antisymmetric symmetric " ] && pass || fail "h=0 rigid roots at $v km/h: wheels '$got', expected one antisymmetric (axial shift) and one symmetric (turning)"
+done
 
 # A solid shaft from the shipped text profile (2000 x 160 mm): first torsion c_t / (2L),
 # c_t = sqrt(G / rho) = 3207.66 m/s: 801.915 Hz (exact for a uniform shaft). Q4 converges
