@@ -17,7 +17,7 @@ AxiModes axi_modes(const models::AxiMatrices& m, double fmax_hz, int threads, in
     for (const auto& [h, blocks] : m.harmonic) hs.push_back(h);
     std::vector<std::vector<AxiMode>> per(hs.size());
     const double wmax = units::hz_to_rad(fmax_hz);
-    const AxiModeLabeller label(m.mesh, m.M);
+    const AxiModeLabeller label(m.mesh, m.M, m.material);
     Progress progress("modes: harmonics", static_cast<long>(hs.size()));
     parallel_for(static_cast<int>(hs.size()), threads, [&](int i, int) {
         const int h = hs[i];

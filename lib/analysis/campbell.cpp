@@ -138,7 +138,7 @@ CampbellResult campbell_axi(const models::AxiMatrices& m, const CampbellSpec& sp
     for (auto& w : ws) w = std::make_unique<solve::GyroWorkspace[]>(nh);
     // Each point's roots are expanded, parity-split and labelled by the worker that found
     // them; the points are joined in (speed, harmonic) order, whatever the thread count.
-    const AxiModeLabeller label(m.mesh, m.M);
+    const AxiModeLabeller label(m.mesh, m.M, m.material);
     std::vector<solve::GyroSolution> sol(static_cast<size_t>(ns) * nh);
     std::vector<std::vector<CampbellRoot>> found(sol.size());
     Progress sweep("campbell: speeds x harmonics", static_cast<long>(ns) * nh);

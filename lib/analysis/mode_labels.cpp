@@ -17,6 +17,8 @@ const char* to_string(Family f) {
         case Family::Circumferential: return "circumferential";
         case Family::AxleBending: return "axle-bending";
         case Family::AxleTorsion: return "axle-torsion";
+        case Family::AxleExtension: return "axle-extension";
+        case Family::BrakeDisc: return "brake-disc";
     }
     return "?";
 }
@@ -28,10 +30,11 @@ Family parse_family(const std::string& s) {
 }
 
 const char* family_names(bool wheelset) {
-    return wheelset ? "rigid,axial,radial,circumferential,axle-bending,axle-torsion" : "rigid,axial,radial,circumferential";
+    return wheelset ? "rigid,axial,radial,circumferential,axle-bending,axle-torsion,axle-extension,brake-disc" : "rigid,axial,radial,circumferential";
 }
 
-AxiModeLabeller::AxiModeLabeller(const mesh::SectionMesh& mesh, const io::SparseReal& M) : mesh_(mesh), M_(M) {
+AxiModeLabeller::AxiModeLabeller(const mesh::SectionMesh& mesh, const io::SparseReal& M, const models::Material& material)
+    : mesh_(mesh), M_(M) {
     const int n = mesh.num_nodes();
     // Lumped nodal masses (row sums of one component block) weight the band means.
     Eigen::VectorXd ones = Eigen::VectorXd::Zero(3 * n);
@@ -39,23 +42,59 @@ AxiModeLabeller::AxiModeLabeller(const mesh::SectionMesh& mesh, const io::Sparse
     const Eigen::VectorXd lumped = M * ones;
     lumped_.resize(n);
     for (int a = 0; a < n; ++a) lumped_[a] = lumped[3 * a];
-    // A wheelset's nodal circles are wheel 1's (counted over its nodes only).
-    counted_.assign(static_cast<size_t>(n), 1);
+    std::vector<char> wheel(static_cast<size_t>(n), 1), disc(static_cast<size_t>(n), 0);
     if (mesh.is_wheelset()) {
         parts_ = std::make_unique<WheelsetParts>(wheelset_parts(mesh));
-        for (int a = 0; a < n; ++a) counted_[a] = parts_->part[a] == 1;
+        stiffness_ = std::make_unique<WheelsetStiffness>(wheelset_stiffness(*parts_, mesh, material));
+        for (int a = 0; a < n; ++a) {
+            wheel[a] = parts_->part[a] == 1;
+            disc[a] = parts_->disc[a] == 0;
+        }
     }
-    double rmin = 1e300, rmax = -1e300;
-    for (int a = 0; a < n; ++a)
-        if (counted_[a]) rmin = std::min(rmin, mesh.nodes(a, 1)), rmax = std::max(rmax, mesh.nodes(a, 1));
-    band_.assign(static_cast<size_t>(n), 0);
-    for (int a = 0; a < n; ++a) {
-        double t = (rmax > rmin) ? (mesh.nodes(a, 1) - rmin) / (rmax - rmin) : 0.0;
-        band_[a] = std::min(kBands - 1, static_cast<int>(t * kBands));
-    }
+    bands_ = bands_of(wheel);
+    if (std::find(disc.begin(), disc.end(), 1) != disc.end()) disc_bands_ = bands_of(disc);
 }
 
 AxiModeLabeller::~AxiModeLabeller() = default;
+
+AxiModeLabeller::Bands AxiModeLabeller::bands_of(const std::vector<char>& counted) const {
+    const int n = mesh_.num_nodes();
+    double rmin = 1e300, rmax = -1e300;
+    for (int a = 0; a < n; ++a)
+        if (counted[a]) rmin = std::min(rmin, mesh_.nodes(a, 1)), rmax = std::max(rmax, mesh_.nodes(a, 1));
+    Bands b{counted, std::vector<int>(static_cast<size_t>(n), 0)};
+    for (int a = 0; a < n; ++a) {
+        const double t = (rmax > rmin) ? (mesh_.nodes(a, 1) - rmin) / (rmax - rmin) : 0.0;
+        b.band[a] = std::min(kBands - 1, static_cast<int>(t * kBands));
+    }
+    return b;
+}
+
+// Sign changes, from the innermost band out, of the mass-weighted band means of one
+// component; bands below 10 % of the largest mean are skipped.
+int AxiModeLabeller::nodal_circles(const Bands& b, const Eigen::VectorXd& x, int component) const {
+    std::vector<double> num(kBands, 0.0), den(kBands, 0.0);
+    for (int a = 0; a < mesh_.num_nodes(); ++a) {
+        if (!b.counted[a]) continue;
+        num[b.band[a]] += lumped_[a] * x[3 * a + component];
+        den[b.band[a]] += lumped_[a];
+    }
+    std::vector<double> mean;
+    double amax = 0;
+    for (int k = 0; k < kBands; ++k)
+        if (den[k] > 0) {
+            mean.push_back(num[k] / den[k]);
+            amax = std::max(amax, std::abs(mean.back()));
+        }
+    int nc = 0, sign = 0;
+    for (double v : mean) {
+        if (std::abs(v) < 0.1 * amax) continue;
+        const int s = v > 0 ? 1 : -1;
+        if (sign != 0 && s != sign) ++nc;
+        sign = s;
+    }
+    return nc;
+}
 
 ModeLabel AxiModeLabeller::operator()(const Eigen::VectorXd& x, double freq_hz, double rigid_hz, int h) const {
     const int n = mesh_.num_nodes();
@@ -71,53 +110,43 @@ ModeLabel AxiModeLabeller::operator()(const Eigen::VectorXd& x, double freq_hz, 
         lab.frac_t = e[1] / et;
         lab.frac_z = e[2] / et;
     }
-    int dom = 0;
-    if (e[1] > e[dom]) dom = 1;
-    if (e[2] > e[dom]) dom = 2;
+    auto sum3 = [](const double* c) { return c[0] + c[1] + c[2]; };
+    auto dominant = [](const double* c) { return c[1] > c[0] ? (c[2] > c[1] ? 2 : 1) : (c[2] > c[0] ? 2 : 0); };
+    int dom = dominant(e);
+    bool axle_mode = false, disc_mode = false;
+    if (parts_) {
+        const WheelsetShares ws = wheelset_shares(*parts_, *stiffness_, mesh_, lumped_, x, h);
+        lab.wheels = ws.wheels;
+        lab.axle_share = ws.axle;
+        lab.axle_strain = ws.axle_strain;
+        lab.disc_strain = ws.disc_strain;
+        lab.rigid_wheels = ws.rigid_wheels;
+        lab.wheel_correlation = ws.correlation;
+        const bool beam = h == 0 || h == 1;
+        axle_mode = beam && (ws.axle_strain >= kAxleStrainShare || ws.rigid_wheels >= kRigidWheelShare);
+        const double wheel_strain = 1 - ws.axle_strain - ws.disc_strain;
+        disc_mode = !axle_mode && !disc_bands_.counted.empty() &&
+                    (beam ? ws.disc_strain > wheel_strain : sum3(ws.disc_energy) > sum3(ws.wheel_energy));
+        if (disc_mode) dom = dominant(ws.disc_energy);
+        else if (!axle_mode) dom = dominant(ws.wheel_energy);
+    }
     lab.family = std::abs(freq_hz) < rigid_hz ? Family::Rigid
                  : dom == 0                   ? Family::Radial
                  : dom == 1                   ? Family::Circumferential
                                               : Family::Axial;
-    if (parts_) {
-        const WheelsetShares ws = wheelset_shares(*parts_, mesh_, lumped_, x, h);
-        lab.wheels = ws.wheels;
-        lab.axle_share = ws.axle;
-        lab.rigid_wheels = ws.rigid_wheels;
-        lab.wheel_correlation = ws.correlation;
-        const bool axle_driven = ws.axle >= kAxleShare || ws.rigid_wheels >= kRigidWheelShare;
-        if (lab.family != Family::Rigid && axle_driven) {
-            if (h == 1) lab.family = Family::AxleBending;
-            if (h == 0 && lab.family == Family::Circumferential) lab.family = Family::AxleTorsion;
-        }
+    if (lab.family != Family::Rigid) {
+        if (disc_mode) lab.family = Family::BrakeDisc;
+        else if (axle_mode && h == 1) lab.family = Family::AxleBending;
+        else if (axle_mode && lab.family == Family::Circumferential) lab.family = Family::AxleTorsion;
+        else if (axle_mode && lab.family == Family::Axial) lab.family = Family::AxleExtension;
     }
-    std::vector<double> num(kBands, 0.0), den(kBands, 0.0);
-    for (int a = 0; a < n; ++a) {
-        if (!counted_[a]) continue;
-        const int b = band_[a];
-        const double w = lumped_[a];
-        num[b] += w * x[3 * a + dom];
-        den[b] += w;
-    }
-    std::vector<double> mean;
-    double amax = 0;
-    for (int b = 0; b < kBands; ++b)
-        if (den[b] > 0) {
-            mean.push_back(num[b] / den[b]);
-            amax = std::max(amax, std::abs(mean.back()));
-        }
-    int sign = 0;
-    for (double v : mean) {
-        if (std::abs(v) < 0.1 * amax) continue;
-        int s = v > 0 ? 1 : -1;
-        if (sign != 0 && s != sign) ++lab.nc;
-        sign = s;
-    }
+    lab.nc = nodal_circles(disc_mode ? disc_bands_ : bands_, x, dom);
     return lab;
 }
 
-ModeLabel label_axi_mode(const mesh::SectionMesh& mesh, const io::SparseReal& M, const Eigen::VectorXd& x,
-                         double freq_hz, double rigid_hz, int h) {
-    return AxiModeLabeller(mesh, M)(x, freq_hz, rigid_hz, h);
+ModeLabel label_axi_mode(const mesh::SectionMesh& mesh, const io::SparseReal& M, const models::Material& material,
+                         const Eigen::VectorXd& x, double freq_hz, double rigid_hz, int h) {
+    return AxiModeLabeller(mesh, M, material)(x, freq_hz, rigid_hz, h);
 }
 
 void put_mode_table(io::MatFile& f, const std::vector<ModeTableRow>& rows) {

@@ -15,10 +15,13 @@
 namespace ew::analysis {
 
 // Codes are stored in containers: new families are appended, never renumbered.
-enum class Family { Rigid = 0, Axial = 1, Radial = 2, Circumferential = 3, AxleBending = 4, AxleTorsion = 5 };
+enum class Family {
+    Rigid = 0, Axial = 1, Radial = 2, Circumferential = 3,
+    AxleBending = 4, AxleTorsion = 5, AxleExtension = 6, BrakeDisc = 7
+};
 const char* to_string(Family f);
 Family parse_family(const std::string& s);  // DataError otherwise
-inline constexpr int kFamilyCodeMax = 5;
+inline constexpr int kFamilyCodeMax = 7;
 inline bool is_family_code(long long code) { return code >= 0 && code <= kFamilyCodeMax; }
 // The largest harmonic (nodal diameters) a container may carry: beyond any sector count of
 // extrude3d (a 3-D mesh of S sectors resolves h <= S/2), so larger is a corrupt file.
@@ -33,7 +36,7 @@ struct ModeLabel {
     double frac_r = 0, frac_t = 0, frac_z = 0;  // kinetic-energy fractions per component
     // Wheelsets only (None for a single wheel): the wheels' parity and its evidence.
     Wheels wheels = Wheels::None;
-    double axle_share = 0, rigid_wheels = 0, wheel_correlation = 0;
+    double axle_share = 0, axle_strain = 0, disc_strain = 0, rigid_wheels = 0, wheel_correlation = 0;
 };
 
 // `x`: real-form vector (V_r, V_t, V_z per node) of an axisymmetric harmonic mode.
@@ -42,18 +45,29 @@ struct ModeLabel {
 // component over radial bands (amplitudes below 10 % of the largest ignored, so that
 // noise near a node line is not counted twice).
 // `h`: the harmonic (-1 unknown: then no axle family is given, the parity still is).
-// Wheelset (mesh.is_wheelset()): nodal circles are counted over wheel 1's nodes only (the
-// axle below it has none; the wheels' parity makes wheel 2's count the same), and
-//   axle-bending  h = 1 and (axle share of the kinetic energy >= kAxleShare, or the
-//                 wheels' energy >= kRigidWheelShare in their rigid translation + tilt):
-//                 the axle bends, the wheels follow as rigid bodies;
-//   axle-torsion  h = 0, circumferential, and (axle share >= kAxleShare or the wheels'
-//                 energy >= kRigidWheelShare in their rigid turning): the axle twists; with
-//                 wheels antisymmetric, the wheels turn against each other;
-// and `wheels` is symmetric / antisymmetric when the mirror correlation of wheel 2 with
-// wheel 1 is >= kParityCorrelation / <= -kParityCorrelation, else mixed.
-ModeLabel label_axi_mode(const mesh::SectionMesh& mesh, const io::SparseReal& M, const Eigen::VectorXd& x,
-                         double freq_hz, double rigid_hz, int h = -1);
+// Wheelset (mesh.is_wheelset()): each mode is named after the part it deforms. A mode of
+// h <= 1 is the axle's when the axle holds >= kAxleStrainShare of its strain energy or
+// the wheels' kinetic energy is >= kRigidWheelShare in their rigid motions of that
+// harmonic (the axle deforms, the wheels follow as rigid bodies):
+//   axle-bending    h = 1;
+//   axle-torsion    h = 0, circumferential (with wheels antisymmetric, the wheels turn
+//                   against each other);
+//   axle-extension  h = 0, axial (the wheels move along the axle against each other,
+//                   stretching it);
+// otherwise it is a brake disc's when the discs hold more strain energy than the wheels
+// (h <= 1) or, for h >= 2 (the axle carries no beam motion there), more kinetic energy:
+//   brake-disc      a disc's own mode;
+// and any other mode is a wheel's, with its family (axial, radial, circumferential) the
+// component with most of the wheels' own kinetic energy: the axle's motion under a wheel
+// mode does not name it. Kinetic energy alone cannot make these calls: the wheels' (1, 0)
+// axial mode, the rim rocking on the web, moves the light axle more than the wheels.
+// Nodal circles are counted over the named body on wheel 1's side only (wheel 1, or the
+// disc nearer to it; the axle's over wheel 1): the mirror parity makes the other side's
+// count the same. `wheels` is symmetric / antisymmetric when the mirror correlation of
+// wheel 2 with wheel 1 is >= kParityCorrelation / <= -kParityCorrelation, else mixed.
+// `material`: a wheelset's strain energies (unused for a single wheel).
+ModeLabel label_axi_mode(const mesh::SectionMesh& mesh, const io::SparseReal& M, const models::Material& material,
+                         const Eigen::VectorXd& x, double freq_hz, double rigid_hz, int h = -1);
 
 // The same rules with what depends on the mesh alone (lumped masses, radial bands, a
 // wheelset's parts and mirror map) worked out once: for labelling many modes of one mesh
@@ -61,19 +75,29 @@ ModeLabel label_axi_mode(const mesh::SectionMesh& mesh, const io::SparseReal& M,
 // safe from several threads.
 class AxiModeLabeller {
 public:
-    AxiModeLabeller(const mesh::SectionMesh& mesh, const io::SparseReal& M);
+    AxiModeLabeller(const mesh::SectionMesh& mesh, const io::SparseReal& M, const models::Material& material);
     ~AxiModeLabeller();
     ModeLabel operator()(const Eigen::VectorXd& x, double freq_hz, double rigid_hz, int h = -1) const;
     const WheelsetParts* wheelset() const { return parts_.get(); }  // null for a single wheel
 
 private:
     static constexpr int kBands = 24;
+    // Nodes whose radial bands count nodal circles, and the band of each node (over the
+    // radii of those nodes).
+    struct Bands {
+        std::vector<char> counted;
+        std::vector<int> band;
+    };
+    Bands bands_of(const std::vector<char>& counted) const;
+    int nodal_circles(const Bands& b, const Eigen::VectorXd& x, int component) const;
+
     const mesh::SectionMesh& mesh_;
     const io::SparseReal& M_;
-    Eigen::VectorXd lumped_;            // nodal masses
-    std::vector<char> counted_;         // nodes whose bands count nodal circles
-    std::vector<int> band_;             // radial band of each node
+    Eigen::VectorXd lumped_;                // nodal masses
+    Bands bands_;                           // the wheel's (a wheelset's wheel 1)
+    Bands disc_bands_;                      // the brake disc on wheel 1's side (none: empty)
     std::unique_ptr<WheelsetParts> parts_;  // wheelsets only
+    std::unique_ptr<WheelsetStiffness> stiffness_;
 };
 
 // The columns every modes container has, one row per mode: h, freq_hz, nc, family (codes)

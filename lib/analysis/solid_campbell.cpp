@@ -59,7 +59,7 @@ CampbellResult campbell_solid(const models::Fe3dMatrices& m, const CampbellSpec&
         8.0 * n * static_cast<double>(solver.basis_size()) * (1 + workers), "reduced basis and a copy per worker");
     // Each speed's roots are labelled by the worker that found them, and their complex
     // shapes dropped there: the sweep keeps one copy of every shape, the result's.
-    const SolidModeLabeller labeller(m.mesh);
+    const SolidModeLabeller labeller(m.mesh, m.material);
     std::vector<solve::SolidGyroSolution> sol(ns);
     std::vector<std::vector<CampbellRoot>> found(ns);
     Progress sweep("campbell: speeds", ns);

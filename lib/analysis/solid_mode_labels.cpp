@@ -71,7 +71,8 @@ void section_masses(const mesh::SectionMesh& sec, io::SparseReal& M, Eigen::Vect
 
 }  // namespace
 
-SolidModeLabeller::SolidModeLabeller(const mesh::SolidMesh& mesh) : impl_(std::make_unique<Impl>()) {
+SolidModeLabeller::SolidModeLabeller(const mesh::SolidMesh& mesh, const models::Material& material)
+    : impl_(std::make_unique<Impl>()) {
     Impl& I = *impl_;
     I.section = mesh.section;
     I.N = mesh.sectors;
@@ -143,7 +144,7 @@ SolidModeLabeller::SolidModeLabeller(const mesh::SolidMesh& mesh) : impl_(std::m
         I.sin_t[k] = std::sin(t);
     }
     section_masses(I.section, I.M, I.weight);
-    I.axi = std::make_unique<AxiModeLabeller>(I.section, I.M);
+    I.axi = std::make_unique<AxiModeLabeller>(I.section, I.M, material);
 }
 
 SolidModeLabeller::~SolidModeLabeller() = default;

@@ -37,9 +37,10 @@ struct SolidModeLabel {
 
 class SolidModeLabeller {
 public:
-    // Precomputes the ring index tables and the section's lumped (axisymmetric) mass.
-    // DataError if the mesh is not exactly cyclic.
-    explicit SolidModeLabeller(const mesh::SolidMesh& mesh);
+    // Precomputes the ring index tables and the section's lumped (axisymmetric) mass (and,
+    // for a wheelset, its parts' stiffness: `material`). DataError if the mesh is not
+    // exactly cyclic.
+    SolidModeLabeller(const mesh::SolidMesh& mesh, const models::Material& material);
     ~SolidModeLabeller();
     SolidModeLabeller(SolidModeLabeller&&) noexcept;
 

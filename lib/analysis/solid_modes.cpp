@@ -27,7 +27,7 @@ SolidModes solid_modes(const models::Fe3dMatrices& m, double fmax_hz, int thread
     out.X = std::move(sm.X);
     const int k = static_cast<int>(sm.lambda.size());
     out.modes.resize(k);
-    SolidModeLabeller labeller(m.mesh);
+    SolidModeLabeller labeller(m.mesh, m.material);
     const Eigen::VectorXd none;
     Progress labelling("modes: labelling", k);
     parallel_for(k, threads, [&](int i, int) {

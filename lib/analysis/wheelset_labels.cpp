@@ -1,6 +1,7 @@
 #include "analysis/wheelset_labels.hpp"
 
 #include "core/errors.hpp"
+#include "fe/axi_integrators.hpp"
 #include "solve/sym_modes.hpp"
 
 #include <algorithm>
@@ -140,11 +141,58 @@ WheelsetParts wheelset_parts(const mesh::SectionMesh& m) {
             if (m.nodes(a, 1) > rs + tol && comp.find(a) == root) p.part[a] = k + 1, ++count;
         if (count == 0) throw DataError("wheelset mesh: wheel " + std::to_string(k + 1) + " has no node above its seat");
     }
+    // 5. The discs: the other components above the bottleneck, numbered from wheel 1's side.
+    const int wheel_root[2] = {comp.find(c1), comp.find(c2)};
+    const double side = m.nodes(c1, 0) - p.z_mid;
+    std::vector<std::pair<double, int>> discs;  // (-distance towards wheel 1 of its first node, root)
+    for (int a = 0; a < n; ++a) {
+        const int root = comp.find(a);
+        if (!(m.nodes(a, 1) > level + tol) || root == wheel_root[0] || root == wheel_root[1]) continue;
+        p.part[a] = 3;
+        if (std::none_of(discs.begin(), discs.end(), [&](const auto& d) { return d.second == root; }))
+            discs.emplace_back(-(m.nodes(a, 0) - p.z_mid) * (side > 0 ? 1 : -1), root);
+    }
+    std::sort(discs.begin(), discs.end());
+    p.disc.assign(static_cast<size_t>(n), -1);
+    for (int a = 0; a < n; ++a)
+        if (p.part[a] == 3)
+            for (size_t k = 0; k < discs.size(); ++k)
+                if (discs[k].second == comp.find(a)) p.disc[a] = static_cast<int>(k);
     return p;
 }
 
-WheelsetShares wheelset_shares(const WheelsetParts& p, const mesh::SectionMesh& m, const Eigen::VectorXd& lumped,
-                               const Eigen::VectorXd& x, int h) {
+WheelsetStiffness wheelset_stiffness(const WheelsetParts& p, const mesh::SectionMesh& m, const models::Material& material) {
+    fe::check_material(material);
+    const fe::Matrix6d D = fe::isotropic_D(material.E, material.nu);
+    const int n = 3 * m.num_nodes();
+    WheelsetStiffness out;
+    for (int h = 0; h <= 1; ++h) {
+        std::vector<Eigen::Triplet<double, int>> trip[3];  // axle, discs, wheels
+        for (int e = 0; e < m.num_elements(); ++e) {
+            int owner = 0;
+            for (int i = 0; i < m.elements.cols(); ++i) {
+                const int q = p.part[m.elements(e, i)];
+                owner = std::max(owner, q == 1 || q == 2 ? 2 : q == 3 ? 1 : 0);
+            }
+            const fe::ElementGeometry g = fe::element_geometry(m, e);
+            const fe::DofMatrix k = fe::stiffness(g, D, h, e);
+            for (int a = 0; a < g.n; ++a)
+                for (int b = 0; b < g.n; ++b)
+                    for (int i = 0; i < 3; ++i)
+                        for (int j = 0; j < 3; ++j)
+                            trip[owner].emplace_back(3 * m.elements(e, a) + i, 3 * m.elements(e, b) + j, k(3 * a + i, 3 * b + j));
+        }
+        io::SparseReal* dest[3] = {&out.axle[h], &out.discs[h], &out.wheels[h]};
+        for (int q = 0; q < 3; ++q) {
+            dest[q]->resize(n, n);
+            dest[q]->setFromTriplets(trip[q].begin(), trip[q].end());
+        }
+    }
+    return out;
+}
+
+WheelsetShares wheelset_shares(const WheelsetParts& p, const WheelsetStiffness& k, const mesh::SectionMesh& m,
+                               const Eigen::VectorXd& lumped, const Eigen::VectorXd& x, int h) {
     const int n = m.num_nodes();
     WheelsetShares s;
     double e_total = 0, e_axle = 0, e_wheel[2] = {0, 0}, cross = 0;
@@ -152,11 +200,25 @@ WheelsetShares wheelset_shares(const WheelsetParts& p, const mesh::SectionMesh& 
         const double w = lumped[a];
         const double e = w * x.segment<3>(3 * a).squaredNorm();
         e_total += e;
-        if (p.part[a] == 0) e_axle += e;
-        else e_wheel[p.part[a] - 1] += e;
+        if (p.part[a] == 1 || p.part[a] == 2) {
+            e_wheel[p.part[a] - 1] += e;
+            for (int c = 0; c < 3; ++c) s.wheel_energy[c] += w * x[3 * a + c] * x[3 * a + c];
+        } else {
+            e_axle += e;
+            if (p.part[a] == 3)
+                for (int c = 0; c < 3; ++c) s.disc_energy[c] += w * x[3 * a + c] * x[3 * a + c];
+        }
         if (p.part[a] == 1) {
             const int b = p.mirror[a];
             cross += w * (x[3 * a] * x[3 * b] + x[3 * a + 1] * x[3 * b + 1] - x[3 * a + 2] * x[3 * b + 2]);
+        }
+    }
+    if (h == 0 || h == 1) {
+        const double u_axle = x.dot(k.axle[h] * x), u_discs = x.dot(k.discs[h] * x), u_wheels = x.dot(k.wheels[h] * x);
+        const double u = u_axle + u_discs + u_wheels;
+        if (u > 0) {
+            s.axle_strain = std::clamp(u_axle / u, 0.0, 1.0);
+            s.disc_strain = std::clamp(u_discs / u, 0.0, 1.0);
         }
     }
     s.axle = e_total > 0 ? e_axle / e_total : 0;

@@ -13,11 +13,13 @@
 //      faces are W_k's axial extremes.
 //   3. seat radius r_s,k: the smaller of the largest radii of W_k's nodes on its two
 //      extreme faces (the tops of the seat steps, the hub bore radius).
-//   4. wheel k: the nodes of W_k above r_s,k; everything else is the axle (with any disc
-//      on it: a disc is axle-mounted, it turns and bends with the axle).
+//   4. wheel k: the nodes of W_k above r_s,k;
+//   5. a brake disc: each other component of the nodes above r_b (joined to neither contact);
+// everything else is the axle.
 #pragma once
 #include "io/matfile.hpp"
 #include "mesh/section_mesh.hpp"
+#include "models/axi_matrices.hpp"
 
 #include <Eigen/Dense>
 #include <vector>
@@ -29,7 +31,8 @@ const char* to_string(Wheels w);
 inline constexpr const char* kWheelsNames = "none,symmetric,antisymmetric,mixed";
 
 struct WheelsetParts {
-    std::vector<int> part;    // per node: 0 axle (and discs), 1 wheel 1, 2 wheel 2
+    std::vector<int> part;    // per node: 0 axle, 1 wheel 1, 2 wheel 2, 3 a brake disc
+    std::vector<int> disc;    // per node: which disc, 0 the nearest wheel 1 (-1 off the discs)
     std::vector<int> mirror;  // per node: the node at (2 z_mid - z, r)
     double z_mid = 0;         // mid-plane, halfway between the two contact nodes [m]
     double bottleneck_radius = 0;
@@ -40,12 +43,28 @@ struct WheelsetParts {
 // numbers named), or a wheel cannot be separated from the axle.
 WheelsetParts wheelset_parts(const mesh::SectionMesh& mesh);
 
-// What label_axi_mode needs beyond the family: shares of the (lumped) kinetic energy and
-// the wheels' mirror correlation.
+// The elastic stiffness of harmonics 0 and 1 split between the axle's elements and the
+// wheels' (an element is a wheel's when any of its nodes is: the hub's elements on the
+// seat). Kinetic energy cannot tell an axle mode from a wheel mode the axle follows (the
+// wheel's (1, 0) axial mode, the rim rocking on the web, moves the light axle a lot); the
+// strain energy says which part is being deformed. Only the ratio is used, so E cancels;
+// Poisson's ratio does not. Harmonics >= 2 do not move the axle as a beam: none is kept.
+struct WheelsetStiffness {
+    io::SparseReal axle[2], discs[2], wheels[2];  // [h], real form, the section's 3 DOFs per node
+};
+WheelsetStiffness wheelset_stiffness(const WheelsetParts& parts, const mesh::SectionMesh& mesh,
+                                     const models::Material& material);
+
+// What label_axi_mode needs beyond the family: shares of the (lumped) kinetic energy, of
+// the strain energy (h <= 1) and the wheels' mirror correlation.
 struct WheelsetShares {
-    double axle = 0;          // axle's share of the whole
+    double axle = 0;          // axle's share of the kinetic energy
+    double axle_strain = 0;   // axle's (shaft's) share of the strain energy (h <= 1; 0 otherwise)
+    double disc_strain = 0;   // the brake discs' share of it (h <= 1; 0 otherwise)
     double rigid_wheels = 0;  // share of the wheels' energy in their rigid-body motion of harmonic h
     double correlation = 0;   // <wheel 1, mirror of wheel 2> / (|wheel 1| |wheel 2|), in [-1, 1]
+    double wheel_energy[3] = {0, 0, 0};  // the wheels' kinetic energy per component (r, theta, z)
+    double disc_energy[3] = {0, 0, 0};   // the brake discs' (lumped, any scale: for comparisons)
     Wheels wheels = Wheels::Mixed;
 };
 // `x`: real-form vector of harmonic h (V_r, V_t, V_z per node), `lumped`: nodal masses.
@@ -53,11 +72,14 @@ struct WheelsetShares {
 // u_z = V_z cos h theta): h = 0 turning (0, r, 0) and axial shift (0, 0, 1); h = 1 the
 // lateral shift (1, 1, 0) and the tilt about a diameter (z, z, -r); none for h >= 2.
 // Mirror z -> 2 z_mid - z keeps V_r and V_t and flips V_z.
-WheelsetShares wheelset_shares(const WheelsetParts& parts, const mesh::SectionMesh& mesh,
-                               const Eigen::VectorXd& lumped, const Eigen::VectorXd& x, int h);
+WheelsetShares wheelset_shares(const WheelsetParts& parts, const WheelsetStiffness& stiffness,
+                               const mesh::SectionMesh& mesh, const Eigen::VectorXd& lumped, const Eigen::VectorXd& x,
+                               int h);
 
-// The rules of label_axi_mode for a wheelset's new families (documented there).
-inline constexpr double kAxleShare = 0.5, kRigidWheelShare = 0.9, kParityCorrelation = 0.5;
+// The rules of label_axi_mode for a wheelset's families (documented there). The strain
+// threshold sits in the gap the built-in wheelset's h = 1 modes leave (axle shares up to
+// 0.51 for the wheels' modes, 0.60 and up for the axle's, at 20 and 30 mm meshes).
+inline constexpr double kAxleStrainShare = 0.55, kRigidWheelShare = 0.9, kParityCorrelation = 0.5;
 
 // Eigenvectors of a mirror-symmetric problem whose frequencies coincide (the two wheels'
 // h >= 2 modes barely couple through the axle: their split is below round-off) are any mix

@@ -28,7 +28,7 @@ std::string num(double v) {
 // pair of a +-h eigenspace is in quadrature); so do the halves of a pair split by a small
 // perturbation, whose standing shapes are still cos and sin of h theta.
 void find_quadrature_partners(ModalMatrices& out, int threads) {
-    const analysis::SolidModeLabeller labeller(out.mesh);
+    const analysis::SolidModeLabeller labeller(out.mesh, out.material);
     const int k = static_cast<int>(out.modes.size());
     std::vector<std::vector<int>> candidates(k);
     for (int a = 0; a < k; ++a) {

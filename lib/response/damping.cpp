@@ -66,7 +66,7 @@ std::vector<LossRule> parse_loss_rules(const std::string& text) {
             try {
                 r.family = analysis::parse_family(fam);
             } catch (const DataError&) {
-                throw UsageError("--loss item '" + item + "': unknown family '" + fam + "' (axial, radial, circumferential, axle-bending, axle-torsion)");
+                throw UsageError("--loss item '" + item + "': unknown family '" + fam + "' (axial, radial, circumferential, axle-bending, axle-torsion, axle-extension)");
             }
             if (r.family == analysis::Family::Rigid) throw UsageError("--loss item '" + item + "': rigid modes have no damping");
             r.has_family = true;

@@ -84,7 +84,7 @@ Harmonic build_harmonic(const models::AxiMatrices& m, int h, double Omega, doubl
     s.Br = psi.X.transpose() * Er;
     s.eta = Eigen::VectorXd::Zero(s.w2.size());
     if (damping.kind == DampingKind::Modal) {
-        const analysis::AxiModeLabeller label(m.mesh, m.M);
+        const analysis::AxiModeLabeller label(m.mesh, m.M, m.material);
         for (Eigen::Index j = 0; j < s.w2.size(); ++j) {
             const double f = units::rad_to_hz(std::sqrt(std::max(0.0, s.w2(j))));
             const Eigen::VectorXd x = ax.trivial ? Eigen::VectorXd(psi.X.col(j)) : Eigen::VectorXd(ax.T * psi.X.col(j));

@@ -73,13 +73,31 @@ awk_check "h=0: no axle-torsion with antisymmetric wheels" modes.tsv \
 awk_check "h=2 rows not in symmetric/antisymmetric pairs" modes.tsv \
     'NR > 1 && $3 == 2 { n++; if (n % 2) { f = $2; w = $7 } else if ($2 - f > 1e-3 * f || w != "symmetric" || $7 != "antisymmetric") print }
      END { if (!n || n % 2) print n " rows" }'
-modes -i wsax.mat --fmax 1000 -o wsm.mat && matinfo wsm.mat > info.txt
-if grep -q 'family_names .*axle-bending,axle-torsion' info.txt && grep -q '^wheels ' info.txt &&
+modes -i wsax.mat --fmax 1000 -o wsm.mat && matinfo wsm.mat > info.txt && matinfo --dump --var family_names wsm.mat >> info.txt
+if grep -q 'axle-bending,axle-torsion,axle-extension,brake-disc' info.txt && grep -q '^wheels ' info.txt &&
     grep -q 'wheels_names .*antisymmetric' info.txt; then pass; else
     fail "wheelset modes container: no wheels / extended family_names"
     show info.txt 40
 fi
-# frf's --loss names the wheelset's families; a misspelt one is a usage error listing them.
+# Model 1 names every mode as Model 3 does, now that the names come from the parts' strain
+# energy: quadratic elements (12 sectors of H20/W15, the same Q8 section), every h <= 1 mode
+# of the 3-D model against Model 3's nearest of that h: frequency within 1e-3, the same
+# family, nodal circles and parity (coarser H8 meshes stiffen the wheel's web enough to
+# reorder its (1, 0) mode and the third bending).
+profile2mesh --wheelset standard --size 60 --order 2 -o wsq.mat 2> err.txt && extrude3d -i wsq.mat --sectors 12 -o wsq3d.mat 2>> err.txt &&
+    assemble --harmonics 0:1 -i wsq.mat -o wsqax.mat 2>> err.txt && modes -i wsqax.mat --fmax 1200 --tsv -o wsq_axi.tsv 2>> err.txt &&
+    assemble --model fe3d -i wsq3d.mat 2>> err.txt | modes --count 24 --tsv > wsq_3d.tsv 2>> err.txt || fail "quadratic wheelset: $(cat err.txt)"
+out=$(awk -F'\t' '
+    FNR == 1 { file++; next }
+    file == 1 { n++; h[n] = $3; f[n] = $2; lab[n] = $5 " nc" $4 " " $7; next }
+    $3 <= 1 && $5 != "rigid" {
+        best = 0; for (i = 1; i <= n; i++) if (h[i] == $3 && (!best || (f[i] - $2)^2 < (f[best] - $2)^2)) best = i
+        got = $5 " nc" $4 " " $9; m++
+        if (!best || (f[best] - $2)^2 > (1e-3 * $2)^2 || lab[best] != got) print "h" $3, $2, got, "vs Model 3", f[best], lab[best]
+    }
+    END { if (m < 10) print m " elastic h <= 1 modes" }' wsq_axi.tsv wsq_3d.tsv 2>&1)
+[ -z "$out" ] && pass || fail "Model 1 vs Model 3 wheelset labels: $out"
+ a misspelt one is a usage error listing them.
 run_ok "frf wheelset, loss by axle family" -- frf -i wsax.mat --f 50:200 --ppd 20 --loss 'axle-bending:h1=5e-2,axle-torsion=1e-2' --tsv -o f.tsv
 frf -i wsax.mat --f 50:200 --loss 'axle-bend=1e-2' > /dev/null 2> err.txt; rc=$?
 [ $rc = 2 ] && grep -q "axle-torsion" err.txt && pass || fail "frf --loss axle-bend: rc $rc $(cat err.txt)"

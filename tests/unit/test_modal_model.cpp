@@ -51,7 +51,7 @@ models::ModalBasis whole_basis(const models::Fe3dMatrices& m) {
     b.mesh = m.mesh;
     b.X = es.eigenvectors();
     // Labelled as `modes` labels them (Model 2 names its roots from its basis' labels).
-    const analysis::SolidModeLabeller labeller(m.mesh);
+    const analysis::SolidModeLabeller labeller(m.mesh, kSteel);
     for (Eigen::Index i = 0; i < b.X.cols(); ++i) {
         models::ModalBasisMode md;
         md.number = static_cast<int>(i + 1);

@@ -242,7 +242,7 @@ TEST(ModalVsAxi, EveryModeOfATinyMeshReproducesModel1ToRoundOff) {
     analysis::SolidModes sm;
     sm.X = es.eigenvectors();
     sm.fmax_hz = units::rad_to_hz(std::sqrt(es.eigenvalues().maxCoeff()));
-    const analysis::SolidModeLabeller labeller(m.mesh);
+    const analysis::SolidModeLabeller labeller(m.mesh, kSteel);
     for (Eigen::Index i = 0; i < n; ++i) {
         analysis::SolidMode md;
         md.column = i;

@@ -54,7 +54,7 @@ const Component zero = [](double, double, int) { return 0.0; };
 const Component one = [](double, double, int) { return 1.0; };
 
 analysis::ModeLabel label(const Eigen::VectorXd& x, double f_hz = 100.0) {
-    return analysis::label_axi_mode(bench().mesh, bench().M, x, f_hz, analysis::kRigidHz);
+    return analysis::label_axi_mode(bench().mesh, bench().M, models::Material{}, x, f_hz, analysis::kRigidHz);
 }
 
 // Radial node row of a node (equally spaced rows).

@@ -84,7 +84,7 @@ std::vector<Mode3D> solid_modes(const mesh::SectionMesh& sec, int sectors, doubl
     const auto A = models::assemble_fe3d(m, kSteel, models::Stiffening::Prestress);
     const double lmax = std::pow(2 * kPi * fmax, 2);
     const auto modes = solve::lowest_modes(A.K, A.M, lmax);
-    const analysis::SolidModeLabeller labeller(m);
+    const analysis::SolidModeLabeller labeller(m, kSteel);
     std::vector<Mode3D> out;
     for (Eigen::Index i = 0; i < modes.lambda.size(); ++i) {
         const double f = std::sqrt(std::max(0.0, modes.lambda(i))) / (2 * kPi);

@@ -72,7 +72,7 @@ Eigen::VectorXd section_vector(const mesh::SectionMesh& s, std::array<double, 3>
 }
 analysis::ModeLabel axi_label(const mesh::SectionMesh& s, const Eigen::VectorXd& v, double freq_hz) {
     const auto A = models::assemble_axi(s, kSteel, {0}, models::Stiffening::None, models::Kinematics::Exact);
-    return analysis::label_axi_mode(s, A.M, v, freq_hz, analysis::kRigidHz);
+    return analysis::label_axi_mode(s, A.M, kSteel, v, freq_hz, analysis::kRigidHz);
 }
 
 void expect_same_label(const analysis::ModeLabel& a, const analysis::ModeLabel& b, const std::string& what) {
@@ -89,7 +89,7 @@ class SolidLabels : public ::testing::TestWithParam<mesh::SolidType> {};
 
 TEST_P(SolidLabels, StandingHarmonicOfAnyOrientation) {
     const auto m = solid(GetParam(), 16);
-    const analysis::SolidModeLabeller L(m);
+    const analysis::SolidModeLabeller L(m, kSteel);
     const Eigen::VectorXd v = section_vector(m.section, {1, 1, 1});
     const auto want = axi_label(m.section, v, 500.0);
     for (int h : {1, 2, 3, 5, 8}) {
@@ -116,7 +116,7 @@ TEST_P(SolidLabels, StandingHarmonicOfAnyOrientation) {
 
 TEST_P(SolidLabels, AxisymmetricFieldsAreHarmonicZero) {
     const auto m = solid(GetParam(), 12);
-    const analysis::SolidModeLabeller L(m);
+    const analysis::SolidModeLabeller L(m, kSteel);
     // h = 0 splits into (V_r, V_z) modes and torsion (V_t alone).
     auto [xr, xi] = cartesian(m, [](double z, double r, double) {
         return std::array<cd, 3>{f_r(z, r), 0.0, f_z(z, r)};
@@ -139,7 +139,7 @@ TEST_P(SolidLabels, AxisymmetricFieldsAreHarmonicZero) {
 
 TEST_P(SolidLabels, TravellingWavesAreSigned) {
     const auto m = solid(GetParam(), 16);
-    const analysis::SolidModeLabeller L(m);
+    const analysis::SolidModeLabeller L(m, kSteel);
     const auto want = axi_label(m.section, section_vector(m.section, {1, 1, 1}), 500.0);
     for (int h : {1, 3, 6}) {
         // Forward: q = T V e^{i h t}, so q e^{-i w t} = T V e^{i(h t - w t)} travels to +theta.
@@ -177,7 +177,7 @@ TEST_P(SolidLabels, TravellingWavesAreSigned) {
 
 TEST_P(SolidLabels, RigidMotions) {
     const auto m = solid(GetParam(), 12);
-    const analysis::SolidModeLabeller L(m);
+    const analysis::SolidModeLabeller L(m, kSteel);
     const int n = m.num_nodes();
     auto motion = [&](int which) {
         Eigen::VectorXd v = Eigen::VectorXd::Zero(3 * n);
@@ -211,7 +211,7 @@ TEST_P(SolidLabels, RigidMotions) {
 
 TEST_P(SolidLabels, MixtureGivesTheDominantHarmonicAndItsShare) {
     const auto m = solid(GetParam(), 16);
-    const analysis::SolidModeLabeller L(m);
+    const analysis::SolidModeLabeller L(m, kSteel);
     // u_r = 2 cos 2t + cos 3t, uniform over the section: every ring has the energy split
     // 4 : 1 whatever the lumped weights.
     auto [xr, xi] = cartesian(m, [](double, double, double t) {
@@ -232,18 +232,18 @@ TEST_P(SolidLabels, MixtureGivesTheDominantHarmonicAndItsShare) {
 
 TEST_P(SolidLabels, RefusesMeshesThatAreNotExactlyCyclic) {
     const auto m = solid(GetParam(), 12);
-    EXPECT_NO_THROW(analysis::SolidModeLabeller{m});
+    EXPECT_NO_THROW(analysis::SolidModeLabeller(m, kSteel));
     auto bad = m;
     bad.node_theta[m.num_nodes() / 2] += 1e-6;
-    EXPECT_THROW(analysis::SolidModeLabeller{bad}, DataError);
+    EXPECT_THROW(analysis::SolidModeLabeller(bad, kSteel), DataError);
     bad = m;
     bad.node_section[5] = bad.node_section[4];  // two nodes claim the same ring position
-    EXPECT_THROW(analysis::SolidModeLabeller{bad}, DataError);
+    EXPECT_THROW(analysis::SolidModeLabeller(bad, kSteel), DataError);
     bad = m;
     bad.node_section.pop_back();
-    EXPECT_THROW(analysis::SolidModeLabeller{bad}, DataError);
+    EXPECT_THROW(analysis::SolidModeLabeller(bad, kSteel), DataError);
     // Wrong-sized mode vectors are refused too.
-    const analysis::SolidModeLabeller L(m);
+    const analysis::SolidModeLabeller L(m, kSteel);
     EXPECT_THROW(L.label(Eigen::VectorXd::Zero(3 * m.num_nodes() - 3), {}, 1.0, 0.01), DataError);
     EXPECT_THROW(L.label(Eigen::VectorXd::Zero(3 * m.num_nodes()), Eigen::VectorXd::Zero(3), 1.0, 0.01), DataError);
 }
@@ -273,7 +273,7 @@ void compare_with_axi(const mesh::Rectangle& rect, mesh::ElementType type, int n
     const auto axi = analysis::axi_modes(Ax, fmax, 1);
     const double w = units::hz_to_rad(fmax);
     const auto sm = solve::lowest_modes(A3.K, A3.M, w * w);
-    const analysis::SolidModeLabeller L(m);
+    const analysis::SolidModeLabeller L(m, kSteel);
 
     struct Solid {
         double f;

@@ -9,6 +9,7 @@
 #include "core/units.hpp"
 #include "geometry/builtin_wheel.hpp"
 #include "geometry/wheelset.hpp"
+#include "mesh/structured.hpp"
 #include "models/axi_assembly.hpp"
 
 #include <gtest/gtest.h>
@@ -18,6 +19,9 @@
 #include <cstdio>
 #include <fstream>
 #include <numbers>
+#include <string>
+#include <tuple>
+#include <vector>
 
 using namespace ew;
 using analysis::Family;
@@ -79,16 +83,16 @@ Eigen::VectorXd lumped(const models::AxiMatrices& m) {
 
 void print_modes() {
     for (const auto& md : bench().modes.modes)
-        std::printf("  h %d  %9.3f Hz  %-16s nc %d  wheels %-13s axle %.3f rigid %.3f corr %+.3f\n", md.h, md.freq_hz,
-                    analysis::to_string(md.label.family), md.label.nc, analysis::to_string(md.label.wheels), md.label.axle_share,
-                    md.label.rigid_wheels, md.label.wheel_correlation);
+        std::printf("  h %d  %9.3f Hz  %-16s nc %d  wheels %-13s axle %.3f strain %.3f disc %.3f rigid %.3f corr %+.3f\n", md.h,
+                    md.freq_hz, analysis::to_string(md.label.family), md.label.nc, analysis::to_string(md.label.wheels),
+                    md.label.axle_share, md.label.axle_strain, md.label.disc_strain, md.label.rigid_wheels, md.label.wheel_correlation);
 }
 
 }  // namespace
 
 // The parts from the mesh alone agree with the file's dimensions: bottleneck = body radius,
-// seat = the wheels' hub bore, each wheel above its seat around its own contact point;
-// a brake disc belongs to the axle.
+// seat = the wheels' hub bore, each wheel above its seat around its own contact point,
+// each brake disc above the body around its centre.
 TEST(WheelsetLabels, PartsFromTheGeometry) {
     for (const std::string name : {"standard", "standard_discs"}) {
         const auto d = dims(name);
@@ -97,7 +101,7 @@ TEST(WheelsetLabels, PartsFromTheGeometry) {
         const analysis::WheelsetParts p = analysis::wheelset_parts(m);
         EXPECT_NEAR(p.z_mid, 0.0, 1e-12) << name;
         EXPECT_NEAR(p.bottleneck_radius, d.axle.body_radius * 1e-3, 1e-9) << name;
-        int count[3] = {0, 0, 0};
+        int count[4] = {0, 0, 0, 0};
         for (int a = 0; a < m.num_nodes(); ++a) {
             ++count[p.part[a]];
             const double z = m.nodes(a, 0), r = m.nodes(a, 1);
@@ -106,13 +110,23 @@ TEST(WheelsetLabels, PartsFromTheGeometry) {
                          zhi = 1e-3 * (d.back_to_back / 2 + std::max(w.hub_z_max, w.rim_z_max));
             const bool in_wheel1 = r > 1e-3 * w.hub_bore_radius + 1e-9 && z >= zlo - 1e-9 && z <= zhi + 1e-9;
             const bool in_wheel2 = r > 1e-3 * w.hub_bore_radius + 1e-9 && -z >= zlo - 1e-9 && -z <= zhi + 1e-9;
-            EXPECT_EQ(p.part[a], in_wheel1 ? 1 : in_wheel2 ? 2 : 0) << name << " node " << a + 1 << " at (" << z << ", " << r << ")";
-            EXPECT_EQ(p.part[p.mirror[a]], p.part[a] == 0 ? 0 : 3 - p.part[a]) << name << " node " << a + 1;
+            int disc = -1;  // 2 discs at +-pitch/2, 3 at 0 and +-pitch; numbered from wheel 1's side (+z)
+            const auto& c = d.discs;
+            for (int k = 0; k < c.count; ++k) {
+                const double zc = 1e-3 * c.pitch * (c.count == 2 ? 0.5 - k : 1.0 - k);
+                if (r > 1e-3 * c.inner_radius + 1e-9 && std::abs(z - zc) <= 0.5e-3 * c.thickness + 1e-9) disc = k;
+            }
+            const bool in_disc = disc >= 0;
+            EXPECT_EQ(p.disc[a], disc) << name << " node " << a + 1 << " at (" << z << ", " << r << ")";
+            EXPECT_EQ(p.part[a], in_wheel1 ? 1 : in_wheel2 ? 2 : in_disc ? 3 : 0)
+                << name << " node " << a + 1 << " at (" << z << ", " << r << ")";
+            EXPECT_EQ(p.part[p.mirror[a]], p.part[a] == 1 || p.part[a] == 2 ? 3 - p.part[a] : p.part[a]) << name << " node " << a + 1;
             EXPECT_NEAR(m.nodes(p.mirror[a], 0), -z, 1e-12);
         }
         for (int k = 0; k < 2; ++k) EXPECT_NEAR(p.seat_radius[k], d.axle.seat_radius * 1e-3, 1e-9) << name;
         EXPECT_EQ(count[1], count[2]) << name;
         EXPECT_GT(count[0], 0) << name;
+        EXPECT_EQ(count[3] > 0, d.discs.count > 0) << name;
     }
     // A single wheel is not a wheelset.
     mesh::SectionMesh single = wheelset_mesh("standard", 60e-3);
@@ -296,4 +310,140 @@ TEST(WheelsetLabels, FamilyNamesRoundTrip) {
     EXPECT_EQ(analysis::parse_family("axle-torsion"), Family::AxleTorsion);
     EXPECT_THROW(analysis::parse_family("axle"), DataError);
     EXPECT_STREQ(analysis::family_names(false), "rigid,axial,radial,circumferential");
+}
+
+// The parts' stiffness adds up to the model's: K_h = axle + discs + wheels for h = 0 and 1,
+// entry by entry (the same element integrals, split by the element's owner).
+TEST(WheelsetLabels, PartStiffnessSumsToTheModel) {
+    const mesh::SectionMesh m = wheelset_mesh("standard_discs", 40e-3);
+    const models::Material mat;
+    const auto A = models::assemble_axi(m, mat, {0, 1}, models::Stiffening::None, models::Kinematics::Exact);
+    const analysis::WheelsetParts p = analysis::wheelset_parts(m);
+    const analysis::WheelsetStiffness k = analysis::wheelset_stiffness(p, m, mat);
+    for (int h = 0; h <= 1; ++h) {
+        const io::SparseReal& K = A.harmonic.at(h).K;
+        const io::SparseReal sum = k.axle[h] + k.discs[h] + k.wheels[h];
+        EXPECT_LT((sum - K).norm(), 1e-13 * K.norm()) << "h " << h;
+        for (const io::SparseReal* part : {&k.axle[h], &k.discs[h], &k.wheels[h]}) EXPECT_GT(part->norm(), 1e-3 * K.norm()) << "h " << h;
+    }
+}
+
+// Kinetic energy cannot tell which part a mode deforms; strain energy can. The axle moving
+// as a rigid body (the lateral shift of h = 1: no strain) under wheels that bend axially
+// (the mirror images of each other) is a wheel mode, however much of the kinetic energy
+// the axle holds.
+TEST(WheelsetLabels, RigidAxleUnderBendingWheelsIsAWheelMode) {
+    const mesh::SectionMesh m = wheelset_mesh("standard", 40e-3);
+    const models::Material mat;
+    const auto A = models::assemble_axi(m, mat, {1}, models::Stiffening::None, models::Kinematics::Exact);
+    const analysis::WheelsetParts p = analysis::wheelset_parts(m);
+    const double rs = p.seat_radius[0], R = m.nodes.col(1).maxCoeff();
+    Eigen::VectorXd x = Eigen::VectorXd::Zero(3 * m.num_nodes());
+    for (int a = 0; a < m.num_nodes(); ++a) {
+        const double r = m.nodes(a, 1);
+        if (p.part[a] == 0) x[3 * a] = x[3 * a + 1] = 1;  // (1, 1, 0): u = e_x
+        else x[3 * a + 2] = (p.part[a] == 1 ? 0.5 : -0.5) * std::sin(kPi * (r - rs) / (R - rs));
+    }
+    const analysis::ModeLabel lab = analysis::label_axi_mode(m, A.M, mat, x, 300.0, analysis::kRigidHz, 1);
+    ASSERT_GT(lab.axle_share, analysis::kAxleStrainShare);  // the old kinetic-energy rule: axle-bending
+    ASSERT_LT(lab.rigid_wheels, analysis::kRigidWheelShare);
+    EXPECT_LT(lab.axle_strain, 1e-9);
+    EXPECT_EQ(lab.family, Family::Axial);
+    EXPECT_EQ(lab.wheels, Wheels::Symmetric);
+    EXPECT_EQ(lab.nc, 0);
+}
+
+// h = 1 below 1.5 kHz on the built-in wheelset: first bending (both wheels tilting
+// outwards), second bending (antisymmetric), then the wheels' own (1, 0) axial modes (the
+// rim rocking on the web while the hub turns the other way with the axle: one nodal circle),
+// a symmetric and an antisymmetric one, then the third and fourth bending. The (1, 0) pair
+// holds under 0.5 of its strain energy in the axle although the axle has over half of the
+// kinetic energy.
+TEST(WheelsetLabels, H1SequenceOfTheStandardWheelset) {
+    const auto h1 = of(1);
+    std::vector<std::tuple<Family, int, Wheels>> got;
+    for (const auto& md : h1)
+        if (md.label.family != Family::Rigid) got.emplace_back(md.label.family, md.label.nc, md.label.wheels);
+    const std::vector<std::tuple<Family, int, Wheels>> want{
+        {Family::AxleBending, 0, Wheels::Symmetric}, {Family::AxleBending, 0, Wheels::Antisymmetric},
+        {Family::Axial, 1, Wheels::Symmetric},       {Family::Axial, 1, Wheels::Antisymmetric},
+        {Family::AxleBending, 0, Wheels::Symmetric}, {Family::AxleBending, 0, Wheels::Antisymmetric}};
+    EXPECT_EQ(got, want);
+    for (const auto& md : h1)
+        if (md.label.family == Family::Axial) {
+            EXPECT_LT(md.label.axle_strain, analysis::kAxleStrainShare) << md.freq_hz << " Hz";
+            EXPECT_GT(md.label.axle_share, 0.5) << md.freq_hz << " Hz";
+        }
+}
+
+// The labels are the mesh's shape, not its size: at 30 and 20 mm the wheelsets' h <= 1 modes
+// below 2 kHz come in the same order with the same names.
+TEST(WheelsetLabels, LabelsDoNotDependOnTheMeshSize) {
+    for (const std::string name : {"standard", "standard_discs"}) {
+        std::vector<std::string> seq[2];
+        const double sizes[2] = {30e-3, 20e-3};
+        for (int i = 0; i < 2; ++i) {
+            const auto A = models::assemble_axi(wheelset_mesh(name, sizes[i]), models::Material{}, {0, 1},
+                                                models::Stiffening::Prestress, models::Kinematics::Exact, 2);
+            for (const auto& md : analysis::axi_modes(A, 2000.0, 2).modes)
+                seq[i].push_back("h" + std::to_string(md.h) + " " + analysis::to_string(md.label.family) + " nc" +
+                                 std::to_string(md.label.nc) + " " + analysis::to_string(md.label.wheels));
+        }
+        EXPECT_EQ(seq[0], seq[1]) << name;
+        EXPECT_GE(seq[0].size(), 16u) << name;
+    }
+}
+
+// A brake disc's own modes (h = 0 umbrella, h = 2 axial) on the wheelset with discs are
+// named brake-disc, come in near-degenerate symmetric / antisymmetric pairs (the two discs
+// barely couple) and lie below those of the disc alone with its bore clamped: the clamp is
+// stiffer than the axle body, which the disc's bore bends and ovalises. Measured at 30 mm:
+// 9 % and 10 % below (1206 vs 1325 Hz at h = 0, 1370 vs 1519 Hz at h = 2); 15 % bounds a
+// disc mode that has lost its identity to the axle's.
+double clamped_disc_axial_hz(const geometry::DiscDimensions& c, int h) {
+    const mesh::SectionMesh s = mesh::structured_rectangle(
+        {-0.5e-3 * c.thickness, 0.5e-3 * c.thickness, 1e-3 * c.inner_radius, 1e-3 * c.outer_radius}, 8, 16,
+        mesh::ElementType::Q8);
+    const auto A = models::assemble_axi(s, models::Material{}, {h}, models::Stiffening::None, models::Kinematics::Exact);
+    std::vector<int> keep;
+    for (int a = 0; a < s.num_nodes(); ++a)
+        if (s.nodes(a, 1) > 1e-3 * c.inner_radius + 1e-9)
+            for (int j = 0; j < 3; ++j) keep.push_back(3 * a + j);
+    const Eigen::MatrixXd K(A.harmonic.at(h).K), M(A.M);
+    const Eigen::Index n = static_cast<Eigen::Index>(keep.size());
+    Eigen::MatrixXd Kr(n, n), Mr(n, n);
+    for (Eigen::Index i = 0; i < n; ++i)
+        for (Eigen::Index j = 0; j < n; ++j) Kr(i, j) = K(keep[i], keep[j]), Mr(i, j) = M(keep[i], keep[j]);
+    Eigen::GeneralizedSelfAdjointEigenSolver<Eigen::MatrixXd> es(Kr, Mr);
+    for (Eigen::Index k = 0; k < n; ++k) {  // the lowest mode with most kinetic energy in u_z
+        const Eigen::VectorXd v = es.eigenvectors().col(k);
+        double ez = 0, et = 0;
+        for (Eigen::Index i = 0; i < n; ++i) {
+            const double e = v[i] * Mr.row(i).dot(v);
+            et += e;
+            if (keep[i] % 3 == 2) ez += e;
+        }
+        if (ez > 0.5 * et) return std::sqrt(es.eigenvalues()[k]) / (2 * kPi);
+    }
+    return 0;
+}
+
+TEST(WheelsetLabels, BrakeDiscModesAgainstTheClampedDisc) {
+    const auto d = dims("standard_discs");
+    const auto A = models::assemble_axi(wheelset_mesh("standard_discs", 30e-3), models::Material{}, {0, 2},
+                                        models::Stiffening::Prestress, models::Kinematics::Exact, 2);
+    const auto modes = analysis::axi_modes(A, 1500.0, 2).modes;
+    for (int h : {0, 2}) {
+        std::vector<analysis::AxiMode> disc;
+        for (const auto& md : modes)
+            if (md.h == h && md.label.family == Family::BrakeDisc) disc.push_back(md);
+        ASSERT_GE(disc.size(), 2u) << "h " << h;
+        EXPECT_NEAR(disc[1].freq_hz / disc[0].freq_hz, 1.0, 1e-3) << "h " << h;
+        EXPECT_NE(disc[0].label.wheels, disc[1].label.wheels) << "h " << h;
+        const double ref = clamped_disc_axial_hz(d.discs, h);
+        std::printf("brake disc h = %d: %.1f / %.1f Hz, clamped-bore disc %.1f Hz: %+.1f %%\n", h, disc[0].freq_hz,
+                    disc[1].freq_hz, ref, 100 * (disc[0].freq_hz / ref - 1));
+        EXPECT_LT(disc[0].freq_hz, ref) << "h " << h;
+        EXPECT_GT(disc[0].freq_hz, 0.85 * ref) << "h " << h;
+    }
 }
