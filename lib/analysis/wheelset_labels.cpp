@@ -179,8 +179,10 @@ WheelsetStiffness wheelset_stiffness(const WheelsetParts& p, const mesh::Section
             for (int a = 0; a < g.n; ++a)
                 for (int b = 0; b < g.n; ++b)
                     for (int i = 0; i < 3; ++i)
-                        for (int j = 0; j < 3; ++j)
-                            trip[owner].emplace_back(3 * m.elements(e, a) + i, 3 * m.elements(e, b) + j, k(3 * a + i, 3 * b + j));
+                        for (int j = 0; j < 3; ++j) {
+                            const int row = 3 * m.elements(e, a) + i, col = 3 * m.elements(e, b) + j;
+                            if (row >= col) trip[owner].emplace_back(row, col, k(3 * a + i, 3 * b + j));
+                        }
         }
         io::SparseReal* dest[3] = {&out.axle[h], &out.discs[h], &out.wheels[h]};
         for (int q = 0; q < 3; ++q) {
@@ -214,7 +216,8 @@ WheelsetShares wheelset_shares(const WheelsetParts& p, const WheelsetStiffness& 
         }
     }
     if (h == 0 || h == 1) {
-        const double u_axle = x.dot(k.axle[h] * x), u_discs = x.dot(k.discs[h] * x), u_wheels = x.dot(k.wheels[h] * x);
+        auto energy = [&](const io::SparseReal& K) { return x.dot(K.selfadjointView<Eigen::Lower>() * x); };
+        const double u_axle = energy(k.axle[h]), u_discs = energy(k.discs[h]), u_wheels = energy(k.wheels[h]);
         const double u = u_axle + u_discs + u_wheels;
         if (u > 0) {
             s.axle_strain = std::clamp(u_axle / u, 0.0, 1.0);

@@ -50,7 +50,9 @@ WheelsetParts wheelset_parts(const mesh::SectionMesh& mesh);
 // strain energy says which part is being deformed. Only the ratio is used, so E cancels;
 // Poisson's ratio does not. Harmonics >= 2 do not move the axle as a beam: none is kept.
 struct WheelsetStiffness {
-    io::SparseReal axle[2], discs[2], wheels[2];  // [h], real form, the section's 3 DOFs per node
+    // [h], real form, the section's 3 DOFs per node; lower triangles (the matrices are
+    // symmetric: x^T K x from half the entries).
+    io::SparseReal axle[2], discs[2], wheels[2];
 };
 WheelsetStiffness wheelset_stiffness(const WheelsetParts& parts, const mesh::SectionMesh& mesh,
                                      const models::Material& material);

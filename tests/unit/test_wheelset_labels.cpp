@@ -323,7 +323,8 @@ TEST(WheelsetLabels, PartStiffnessSumsToTheModel) {
     for (int h = 0; h <= 1; ++h) {
         const io::SparseReal& K = A.harmonic.at(h).K;
         const io::SparseReal sum = k.axle[h] + k.discs[h] + k.wheels[h];
-        EXPECT_LT((sum - K).norm(), 1e-13 * K.norm()) << "h " << h;
+        const io::SparseReal lower = K.triangularView<Eigen::Lower>();
+        EXPECT_LT((sum - lower).norm(), 1e-13 * K.norm()) << "h " << h;
         for (const io::SparseReal* part : {&k.axle[h], &k.discs[h], &k.wheels[h]}) EXPECT_GT(part->norm(), 1e-3 * K.norm()) << "h " << h;
     }
 }
