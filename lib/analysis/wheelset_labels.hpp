@@ -79,8 +79,8 @@ WheelsetShares wheelset_shares(const WheelsetParts& parts, const WheelsetStiffne
                                int h);
 
 // The rules of label_axi_mode for a wheelset's families (documented there). The strain
-// threshold sits in the gap the built-in wheelset's h = 1 modes leave (axle shares up to
-// 0.51 for the wheels' modes, 0.60 and up for the axle's, at 20 and 30 mm meshes).
+// threshold sits in the gap the built-in wheelset's h = 1 modes below 3 kHz leave (axle
+// shares up to 0.49 for the wheels' modes, 0.59 and up for the axle's, at 20 and 30 mm).
 inline constexpr double kAxleStrainShare = 0.55, kRigidWheelShare = 0.9, kParityCorrelation = 0.5;
 
 // Eigenvectors of a mirror-symmetric problem whose frequencies coincide (the two wheels'
