@@ -33,7 +33,7 @@ AxiModes axi_modes(const models::AxiMatrices& m, double fmax_hz, int threads, in
             for (Eigen::Index k = 0; k < sm.X.cols(); ++k) solve::normalise_sign(sm.X.col(k));
         }
         // A wheelset's coincident modes (its two wheels' h >= 2 modes) as mirror-parity pairs.
-        if (const WheelsetParts* parts = label.wheelset()) split_mirror_clusters(*parts, m.M, sm.lambda, sm.X);
+        if (const WheelsetParts* parts = label.wheelset()) split_mirror_clusters(parts->mirror, m.M, sm.lambda, sm.X);
         for (Eigen::Index k = 0; k < sm.lambda.size(); ++k) {
             AxiMode md;
             md.h = h;

@@ -69,7 +69,7 @@ void mirror_parity(const AxiModeLabeller& label, const io::SparseReal& M, std::v
         Eigen::LLT<Eigen::MatrixXd> llt(gram);
         if (llt.info() != Eigen::Success) continue;
         X = llt.matrixU().solve<Eigen::OnTheRight>(X);
-        split_mirror_clusters(*parts, M, Eigen::VectorXd::Constant(c, roots[first].omega.real()), X);
+        split_mirror_clusters(parts->mirror, M, Eigen::VectorXd::Constant(c, roots[first].omega.real()), X);
         for (Eigen::Index q = 0; q < c; ++q) roots[first + static_cast<size_t>(q)].x = X.col(q);
     }
 }

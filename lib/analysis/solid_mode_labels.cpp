@@ -10,6 +10,7 @@
 #include <memory>
 #include <numbers>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace ew::analysis {
@@ -40,6 +41,7 @@ struct SolidModeLabeller::Impl {
     io::SparseReal M;                  // axisymmetric consistent mass, real form
     int dofs = 0;                      // 3 * nodes of the solid mesh
     std::unique_ptr<AxiModeLabeller> axi;  // on section and M above (Impl does not move)
+    std::vector<int> mirror;               // 3-D node -> its mirror image (wheelsets only)
 };
 
 namespace {
@@ -67,6 +69,33 @@ void section_masses(const mesh::SectionMesh& sec, io::SparseReal& M, Eigen::Vect
     }
     M.resize(3 * n, 3 * n);
     M.setFromTriplets(trip.begin(), trip.end());
+}
+
+// The mirror z -> 2 z_mid - z keeps a node's angle and maps its section node to the
+// section's mirror node: the 3-D node with that section node at that angle (stations and
+// H20 mid-angles both, in half-sector steps; an axis node is the only one of its section
+// node).
+std::vector<int> solid_mirror(const mesh::SolidMesh& mesh, const WheelsetParts& parts) {
+    const int n = mesh.num_nodes();
+    const double step = std::numbers::pi / mesh.sectors;  // half a sector
+    auto key = [&](int a) {
+        return std::pair<int, long>(mesh.node_section[a], std::lround(mesh.node_theta[a] / step));
+    };
+    std::vector<std::pair<std::pair<int, long>, int>> index;
+    index.reserve(static_cast<size_t>(n));
+    for (int a = 0; a < n; ++a) index.emplace_back(key(a), a);
+    std::sort(index.begin(), index.end());
+    std::vector<int> mirror(static_cast<size_t>(n), -1);
+    for (int a = 0; a < n; ++a) {
+        auto k = key(a);
+        k.first = parts.mirror[static_cast<size_t>(k.first)];
+        const auto it = std::lower_bound(index.begin(), index.end(), std::make_pair(k, -1));
+        if (it == index.end() || it->first != k)
+            throw DataError("solid mesh: node " + std::to_string(a + 1) + " has no mirror image about the mid-plane (section node " +
+                            std::to_string(k.first + 1) + " at its angle)");
+        mirror[static_cast<size_t>(a)] = it->second;
+    }
+    return mirror;
 }
 
 }  // namespace
@@ -145,7 +174,11 @@ SolidModeLabeller::SolidModeLabeller(const mesh::SolidMesh& mesh, const models::
     }
     section_masses(I.section, I.M, I.weight);
     I.axi = std::make_unique<AxiModeLabeller>(I.section, I.M, material);
+    if (const WheelsetParts* parts = I.axi->wheelset()) I.mirror = solid_mirror(mesh, *parts);
 }
+
+const WheelsetParts* SolidModeLabeller::wheelset() const { return impl_->axi->wheelset(); }
+const std::vector<int>& SolidModeLabeller::mirror() const { return impl_->mirror; }
 
 SolidModeLabeller::~SolidModeLabeller() = default;
 SolidModeLabeller::SolidModeLabeller(SolidModeLabeller&&) noexcept = default;

@@ -21,6 +21,7 @@
 #include <Eigen/Dense>
 #include <complex>
 #include <memory>
+#include <vector>
 
 namespace ew::analysis {
 
@@ -48,6 +49,12 @@ public:
     // a real mode). freq_hz decides Rigid (|freq| < rigid_hz) as for the axi labels.
     SolidModeLabel label(const Eigen::VectorXd& xr, const Eigen::VectorXd& xi, double freq_hz,
                          double rigid_hz) const;
+
+    // A wheelset's parts on the section (null for a single wheel), and the mirror image of
+    // every 3-D node about the mid-plane: the node of the mirrored section node at the same
+    // angle (for split_mirror_clusters; empty for a single wheel).
+    const WheelsetParts* wheelset() const;
+    const std::vector<int>& mirror() const;
 
 private:
     struct Impl;

@@ -28,6 +28,9 @@ SolidModes solid_modes(const models::Fe3dMatrices& m, double fmax_hz, int thread
     const int k = static_cast<int>(sm.lambda.size());
     out.modes.resize(k);
     SolidModeLabeller labeller(m.mesh, m.material);
+    // A wheelset's coincident modes (its two wheels' h >= 2 modes: the split is below
+    // round-off) as mirror-parity vectors, as Model 3's are.
+    if (labeller.wheelset()) split_mirror_clusters(labeller.mirror(), m.M, sm.lambda, out.X);
     const Eigen::VectorXd none;
     Progress labelling("modes: labelling", k);
     parallel_for(k, threads, [&](int i, int) {

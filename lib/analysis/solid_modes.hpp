@@ -1,5 +1,7 @@
 // Non-rotating natural frequencies and mode shapes of Model 1 (the 3-D mesh), labelled
-// like the Model 3 ones (h, nodal circles, family), degenerate pairs identified.
+// like the Model 3 ones (h, nodal circles, family), degenerate pairs identified. On a
+// wheelset, coincident modes (the two wheels' +-h quadruples) are turned into mirror-
+// parity vectors first, symmetric first, as Model 3's are (split_mirror_clusters).
 // Container kind "modes", model 'fe3d' (see put_solid_modes).
 #pragma once
 #include "analysis/solid_mode_labels.hpp"

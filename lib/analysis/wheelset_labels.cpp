@@ -169,7 +169,7 @@ WheelsetStiffness wheelset_stiffness(const WheelsetParts& p, const mesh::Section
     for (int h = 0; h <= 1; ++h) {
         std::vector<Eigen::Triplet<double, int>> trip[3];  // axle, discs, wheels
         for (int e = 0; e < m.num_elements(); ++e) {
-            int owner = 0;
+            int owner = 0;  // the index into trip: a wheel's node wins, then a disc's
             for (int i = 0; i < m.elements.cols(); ++i) {
                 const int q = p.part[m.elements(e, i)];
                 owner = std::max(owner, q == 1 || q == 2 ? 2 : q == 3 ? 1 : 0);
@@ -257,10 +257,9 @@ WheelsetShares wheelset_shares(const WheelsetParts& p, const WheelsetStiffness& 
     return s;
 }
 
-void split_mirror_clusters(const WheelsetParts& parts, const io::SparseReal& M, const Eigen::VectorXd& lambda,
+void split_mirror_clusters(const std::vector<int>& mir, const io::SparseReal& M, const Eigen::VectorXd& lambda,
                            Eigen::MatrixXd& X, double rel_tol) {
     if (X.cols() < 2) return;
-    const std::vector<int>& mir = parts.mirror;
     const Eigen::Index k = X.cols();
     const double scale = std::max(1.0, lambda.cwiseAbs().maxCoeff());
     for (Eigen::Index i = 0; i < k;) {
@@ -278,6 +277,19 @@ void split_mirror_clusters(const WheelsetParts& parts, const io::SparseReal& M, 
                 }
             Eigen::MatrixXd P = X.middleCols(i, c).transpose() * (M * SX);
             P = (0.5 * (P + P.transpose())).eval();
+            // Already of one parity each (a 3-D model's +-h pair of one parity, in the
+            // canonical basis the solver gave it): only ordered, symmetric first, so that
+            // the basis stays the canonical one.
+            const Eigen::MatrixXd off = P - Eigen::MatrixXd(P.diagonal().asDiagonal());
+            if (off.cwiseAbs().maxCoeff() < 1e-8 && (P.diagonal().cwiseAbs().array() - 1).abs().maxCoeff() < 1e-8) {
+                std::vector<Eigen::Index> order(static_cast<size_t>(c));
+                std::iota(order.begin(), order.end(), Eigen::Index{0});
+                std::stable_sort(order.begin(), order.end(), [&](auto a, auto b) { return P(a, a) > P(b, b); });
+                const Eigen::MatrixXd Y = X.middleCols(i, c);
+                for (Eigen::Index q = 0; q < c; ++q) X.col(i + q) = Y.col(order[static_cast<size_t>(q)]);
+                i = j;
+                continue;
+            }
             Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> es(P);
             // Ascending eigenvalues: reverse, symmetric (+1) first.
             Eigen::MatrixXd V = es.eigenvectors().rowwise().reverse();

@@ -87,8 +87,11 @@ inline constexpr double kAxleStrainShare = 0.55, kRigidWheelShare = 0.9, kParity
 // h >= 2 modes barely couple through the axle: their split is below round-off) are any mix
 // of the symmetric and antisymmetric ones. Rotates each cluster of columns of X whose
 // eigenvalues agree within rel_tol into mirror-parity vectors (symmetric first), keeping
-// them M-orthonormal; columns with a distinct eigenvalue are untouched.
-void split_mirror_clusters(const WheelsetParts& parts, const io::SparseReal& M, const Eigen::VectorXd& lambda,
+// them M-orthonormal; columns with a distinct eigenvalue are untouched. `mirror`: the
+// mirror image of each node, whose DOFs are 3a + {0, 1, 2} with the axial one last (the
+// section's V_z, the solid's u_z: the one the mirror flips): WheelsetParts::mirror for a
+// section, solid_mirror for its 3-D mesh.
+void split_mirror_clusters(const std::vector<int>& mirror, const io::SparseReal& M, const Eigen::VectorXd& lambda,
                            Eigen::MatrixXd& X, double rel_tol = 1e-6);
 
 }  // namespace ew::analysis

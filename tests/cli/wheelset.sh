@@ -80,22 +80,24 @@ if grep -q 'axle-bending,axle-torsion,axle-extension,brake-disc' info.txt && gre
     show info.txt 40
 fi
 # Model 1 names every mode as Model 3 does, now that the names come from the parts' strain
-# energy: quadratic elements (12 sectors of H20/W15, the same Q8 section), every h <= 1 mode
-# of the 3-D model against Model 3's nearest of that h: frequency within 1e-3, the same
-# family, nodal circles and parity (coarser H8 meshes stiffen the wheel's web enough to
-# reorder its (1, 0) mode and the third bending).
+# energy: quadratic elements (12 sectors of H20/W15, the same Q8 section), every elastic
+# mode of the 3-D model against Model 3's modes of its h: one within 1e-3 in frequency
+# (h <= 1; 2e-2 for h = 2, which 12 sectors resolve to about 1 %) with the same family,
+# nodal circles and parity. The h = 2 wheel modes come as coincident quadruples (+-h, each
+# wheel), which Model 1 splits into mirror-parity pairs as Model 3 does. (Coarser H8 meshes
+# stiffen the web enough to swap the wheels' (1, 0) mode and the third bending.)
 profile2mesh --wheelset standard --size 60 --order 2 -o wsq.mat 2> err.txt && extrude3d -i wsq.mat --sectors 12 -o wsq3d.mat 2>> err.txt &&
-    assemble --harmonics 0:1 -i wsq.mat -o wsqax.mat 2>> err.txt && modes -i wsqax.mat --fmax 1200 --tsv -o wsq_axi.tsv 2>> err.txt &&
+    assemble --harmonics 0:2 -i wsq.mat -o wsqax.mat 2>> err.txt && modes -i wsqax.mat --fmax 1200 --tsv -o wsq_axi.tsv 2>> err.txt &&
     assemble --model fe3d -i wsq3d.mat 2>> err.txt | modes --count 24 --tsv > wsq_3d.tsv 2>> err.txt || fail "quadratic wheelset: $(cat err.txt)"
 out=$(awk -F'\t' '
     FNR == 1 { file++; next }
     file == 1 { n++; h[n] = $3; f[n] = $2; lab[n] = $5 " nc" $4 " " $7; next }
-    $3 <= 1 && $5 != "rigid" {
-        best = 0; for (i = 1; i <= n; i++) if (h[i] == $3 && (!best || (f[i] - $2)^2 < (f[best] - $2)^2)) best = i
-        got = $5 " nc" $4 " " $9; m++
-        if (!best || (f[best] - $2)^2 > (1e-3 * $2)^2 || lab[best] != got) print "h" $3, $2, got, "vs Model 3", f[best], lab[best]
+    $5 != "rigid" {
+        got = $5 " nc" $4 " " $9; tol = $3 <= 1 ? 1e-3 : 2e-2; ok = 0; m++; if ($3 >= 2) m2++
+        for (i = 1; i <= n; i++) if (h[i] == $3 && (f[i] - $2)^2 <= (tol * $2)^2 && lab[i] == got) ok = 1
+        if (!ok) print "h" $3, $2, got, "has no Model 3 mode of that name"
     }
-    END { if (m < 10) print m " elastic h <= 1 modes" }' wsq_axi.tsv wsq_3d.tsv 2>&1)
+    END { if (m < 14 || m2 < 4) print m " elastic modes, " m2 " of h >= 2" }' wsq_axi.tsv wsq_3d.tsv 2>&1)
 [ -z "$out" ] && pass || fail "Model 1 vs Model 3 wheelset labels: $out"
  a misspelt one is a usage error listing them.
 run_ok "frf wheelset, loss by axle family" -- frf -i wsax.mat --f 50:200 --ppd 20 --loss 'axle-bending:h1=5e-2,axle-torsion=1e-2' --tsv -o f.tsv

@@ -9,7 +9,10 @@
 #include "core/units.hpp"
 #include "geometry/builtin_wheel.hpp"
 #include "geometry/wheelset.hpp"
+#include "analysis/solid_mode_labels.hpp"
+#include "mesh/extrude.hpp"
 #include "mesh/structured.hpp"
+#include "models/fe3d_assembly.hpp"
 #include "models/axi_assembly.hpp"
 
 #include <gtest/gtest.h>
@@ -447,4 +450,45 @@ TEST(WheelsetLabels, BrakeDiscModesAgainstTheClampedDisc) {
         EXPECT_LT(disc[0].freq_hz, ref) << "h " << h;
         EXPECT_GT(disc[0].freq_hz, 0.85 * ref) << "h " << h;
     }
+}
+
+// Model 1's mirror (for the parity split of its coincident modes): on a revolved wheelset
+// (Q8 -> H20 with mid-angle nodes, wedges, axis nodes) each node's image sits at
+// (x, y, 2 z_mid - z) and the map is an involution. A mix of a symmetric and an
+// antisymmetric field sharing one eigenvalue comes back as the two fields.
+TEST(WheelsetLabels, SolidMirrorSplitsAMixedPair) {
+    const mesh::SolidMesh m = mesh::revolve(wheelset_mesh("standard", 80e-3), 6);
+    const models::Material mat;
+    const analysis::SolidModeLabeller L(m, mat);
+    ASSERT_NE(L.wheelset(), nullptr);
+    const std::vector<int>& mir = L.mirror();
+    ASSERT_EQ(static_cast<int>(mir.size()), m.num_nodes());
+    ASSERT_GT(m.axis_nodes, 0);
+    const double zm = L.wheelset()->z_mid;
+    for (int a = 0; a < m.num_nodes(); ++a) {
+        const int b = mir[a];
+        ASSERT_GE(b, 0);
+        EXPECT_EQ(mir[b], a);
+        EXPECT_NEAR(m.nodes(b, 0), m.nodes(a, 0), 1e-12) << a;
+        EXPECT_NEAR(m.nodes(b, 1), m.nodes(a, 1), 1e-12) << a;
+        EXPECT_NEAR(m.nodes(b, 2), 2 * zm - m.nodes(a, 2), 1e-12) << a;
+    }
+    const auto f = models::assemble_fe3d(m, mat, models::Stiffening::None, 1);
+    const Eigen::Index n = 3 * m.num_nodes();
+    Eigen::VectorXd v(n), sv(n);
+    for (int a = 0; a < m.num_nodes(); ++a) {
+        const double x = m.nodes(a, 0), y = m.nodes(a, 1), z = m.nodes(a, 2);
+        v.segment<3>(3 * a) << std::sin(3 * z) + y, x * z, std::cos(2 * z) + x * y;
+    }
+    for (int a = 0; a < m.num_nodes(); ++a) sv.segment<3>(3 * a) << v[3 * mir[a]], v[3 * mir[a] + 1], -v[3 * mir[a] + 2];
+    Eigen::VectorXd s = v + sv, t = v - sv;  // symmetric, antisymmetric: M-orthogonal by the mirror
+    s /= std::sqrt(s.dot(f.M * s));
+    t /= std::sqrt(t.dot(f.M * t));
+    ASSERT_LT(std::abs(s.dot(f.M * t)), 1e-12);
+    Eigen::MatrixXd X(n, 2);
+    X.col(0) = 0.6 * s + 0.8 * t;
+    X.col(1) = -0.8 * s + 0.6 * t;
+    analysis::split_mirror_clusters(mir, f.M, Eigen::Vector2d(1e6, 1e6), X);
+    EXPECT_NEAR(std::abs(X.col(0).dot(f.M * s)), 1.0, 1e-12);  // symmetric first
+    EXPECT_NEAR(std::abs(X.col(1).dot(f.M * t)), 1.0, 1e-12);
 }
