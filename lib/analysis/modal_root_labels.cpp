@@ -60,15 +60,13 @@ CampbellRoot ModalRootLabeller::label(int speed, std::complex<double> omega, con
             best = e;
             h = hh;
         }
-    // A root with a frequency is named by its basis modes' shapes (a rigid tilt's whirl is
-    // an axial h = 1 motion, as in Models 1 and 3).
-    const bool moving = f >= kRigidHz;
     // (family, nc, wheels' parity): a wheelset's symmetric and antisymmetric modes are
-    // distinct shapes.
+    // distinct shapes. A root made of the rigid basis modes is rigid at any frequency (the
+    // tilts' gyroscopic whirl: no strain), as in Models 1 and 3.
     std::map<std::tuple<int, int, int>, double> per_shape;
     for (size_t j = 0; j < basis_.size(); ++j)
         if (basis_[j].h == h) {
-            const Family fam = moving ? basis_[j].shape_family : basis_[j].family;
+            const Family fam = basis_[j].family;
             per_shape[{static_cast<int>(fam), basis_[j].nc, static_cast<int>(basis_[j].wheels)}] += std::norm(z[j]);
         }
     std::tuple<int, int, int> shape{static_cast<int>(Family::Axial), 0, static_cast<int>(Wheels::None)};

@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cmath>
 #include <memory>
+#include <numbers>
 #include <vector>
 
 namespace ew::analysis {
@@ -50,6 +51,9 @@ AxiModeLabeller::AxiModeLabeller(const mesh::SectionMesh& mesh, const io::Sparse
             wheel[a] = parts_->part[a] == 1;
             disc[a] = parts_->disc[a] == 0;
         }
+    } else {
+        const std::vector<int> one(static_cast<size_t>(mesh.num_elements()), 0);
+        for (int h = 0; h <= 1; ++h) elastic_[h] = std::move(part_stiffness(mesh, material, h, one, 1)[0]);
     }
     bands_ = bands_of(wheel);
     if (std::find(disc.begin(), disc.end(), 1) != disc.end()) disc_bands_ = bands_of(disc);
@@ -114,6 +118,7 @@ ModeLabel AxiModeLabeller::operator()(const Eigen::VectorXd& x, double freq_hz, 
     auto dominant = [](const double* c) { return c[1] > c[0] ? (c[2] > c[1] ? 2 : 1) : (c[2] > c[0] ? 2 : 0); };
     int dom = dominant(e);
     bool axle_mode = false, disc_mode = false;
+    double wheelset_strain = 0;
     if (parts_) {
         const WheelsetShares ws = wheelset_shares(*parts_, *stiffness_, mesh_, lumped_, x, h);
         lab.wheels = ws.wheels;
@@ -122,6 +127,7 @@ ModeLabel AxiModeLabeller::operator()(const Eigen::VectorXd& x, double freq_hz, 
         lab.disc_strain = ws.disc_strain;
         lab.rigid_wheels = ws.rigid_wheels;
         lab.wheel_correlation = ws.correlation;
+        wheelset_strain = ws.strain;
         const bool beam = h == 0 || h == 1;
         axle_mode = beam && (ws.axle_strain >= kAxleStrainShare || ws.rigid_wheels >= kRigidWheelShare);
         const double wheel_strain = 1 - ws.axle_strain - ws.disc_strain;
@@ -130,7 +136,13 @@ ModeLabel AxiModeLabeller::operator()(const Eigen::VectorXd& x, double freq_hz, 
         if (disc_mode) dom = dominant(ws.disc_energy);
         else if (!axle_mode) dom = dominant(ws.wheel_energy);
     }
-    lab.family = std::abs(freq_hz) < rigid_hz ? Family::Rigid
+    bool strain_free = false;
+    if ((h == 0 || h == 1) && et > 0 && std::abs(freq_hz) >= rigid_hz) {
+        const double u = parts_ ? wheelset_strain : strain_energy(elastic_[h], x);
+        const double f_elastic = std::sqrt(std::max(0.0, u) / et) / (2 * std::numbers::pi);
+        strain_free = f_elastic < kStrainFreeRatio * std::abs(freq_hz);
+    }
+    lab.family = std::abs(freq_hz) < rigid_hz || strain_free ? Family::Rigid
                  : dom == 0                   ? Family::Radial
                  : dom == 1                   ? Family::Circumferential
                                               : Family::Axial;

@@ -30,6 +30,8 @@ inline constexpr int kMaxHarmonic = 10000;
 // (its files stay byte-identical); a wheelset's lists every family.
 const char* family_names(bool wheelset);
 
+inline constexpr double kStrainFreeRatio = 0.5;
+
 struct ModeLabel {
     Family family = Family::Axial;
     int nc = 0;
@@ -40,7 +42,11 @@ struct ModeLabel {
 };
 
 // `x`: real-form vector (V_r, V_t, V_z per node) of an axisymmetric harmonic mode.
-// Family: the component with most kinetic energy; rigid when |freq| < rigid_hz.
+// Family: the component with most kinetic energy; rigid when |freq| < rigid_hz, or, for
+// h <= 1, when the motion has next to no strain: its elastic frequency
+// sqrt(x^T K_h x / x^T M x) below kStrainFreeRatio |freq| (the free body's gyroscopic
+// tilt whirl at Omega Ip / It is a rigid motion at a nonzero frequency; an elastic root's
+// elastic frequency is its own, moved by at most h Omega).
 // Nodal circles: sign changes, from hub to rim, of the mass-weighted mean of the dominant
 // component over radial bands (amplitudes below 10 % of the largest ignored, so that
 // noise near a node line is not counted twice).
@@ -65,7 +71,7 @@ struct ModeLabel {
 // disc nearer to it; the axle's over wheel 1): the mirror parity makes the other side's
 // count the same. `wheels` is symmetric / antisymmetric when the mirror correlation of
 // wheel 2 with wheel 1 is >= kParityCorrelation / <= -kParityCorrelation, else mixed.
-// `material`: a wheelset's strain energies (unused for a single wheel).
+// `material`: the stiffness for the strain energies.
 ModeLabel label_axi_mode(const mesh::SectionMesh& mesh, const io::SparseReal& M, const models::Material& material,
                          const Eigen::VectorXd& x, double freq_hz, double rigid_hz, int h = -1);
 
@@ -98,6 +104,7 @@ private:
     Bands disc_bands_;                      // the brake disc on wheel 1's side (none: empty)
     std::unique_ptr<WheelsetParts> parts_;  // wheelsets only
     std::unique_ptr<WheelsetStiffness> stiffness_;
+    io::SparseReal elastic_[2];             // a single wheel's K_0, K_1 (lower triangles)
 };
 
 // The columns every modes container has, one row per mode: h, freq_hz, nc, family (codes)

@@ -173,7 +173,12 @@ SolidModeLabeller::SolidModeLabeller(const mesh::SolidMesh& mesh, const models::
         I.sin_t[k] = std::sin(t);
     }
     section_masses(I.section, I.M, I.weight);
-    I.axi = std::make_unique<AxiModeLabeller>(I.section, I.M, material);
+    // The section mass above is for rho = 1 (the ratios of the labels do not need it);
+    // the elastic frequency x^T K x / x^T M x does, so the stiffness is scaled to match.
+    models::Material per_density = material;
+    per_density.E = material.E / material.rho;
+    per_density.rho = 1.0;
+    I.axi = std::make_unique<AxiModeLabeller>(I.section, I.M, per_density);
     if (const WheelsetParts* parts = I.axi->wheelset()) I.mirror = solid_mirror(mesh, *parts);
 }
 

@@ -161,34 +161,49 @@ WheelsetParts wheelset_parts(const mesh::SectionMesh& m) {
     return p;
 }
 
-WheelsetStiffness wheelset_stiffness(const WheelsetParts& p, const mesh::SectionMesh& m, const models::Material& material) {
+std::vector<io::SparseReal> part_stiffness(const mesh::SectionMesh& m, const models::Material& material, int h,
+                                           const std::vector<int>& owner, int parts) {
     fe::check_material(material);
     const fe::Matrix6d D = fe::isotropic_D(material.E, material.nu);
     const int n = 3 * m.num_nodes();
+    std::vector<std::vector<Eigen::Triplet<double, int>>> trip(static_cast<size_t>(parts));
+    for (int e = 0; e < m.num_elements(); ++e) {
+        const fe::ElementGeometry g = fe::element_geometry(m, e);
+        const fe::DofMatrix k = fe::stiffness(g, D, h, e);
+        auto& t = trip[static_cast<size_t>(owner[static_cast<size_t>(e)])];
+        for (int a = 0; a < g.n; ++a)
+            for (int b = 0; b < g.n; ++b)
+                for (int i = 0; i < 3; ++i)
+                    for (int j = 0; j < 3; ++j) {
+                        const int row = 3 * m.elements(e, a) + i, col = 3 * m.elements(e, b) + j;
+                        if (row >= col) t.emplace_back(row, col, k(3 * a + i, 3 * b + j));
+                    }
+    }
+    std::vector<io::SparseReal> out(static_cast<size_t>(parts));
+    for (int q = 0; q < parts; ++q) {
+        out[q].resize(n, n);
+        out[q].setFromTriplets(trip[q].begin(), trip[q].end());
+    }
+    return out;
+}
+
+double strain_energy(const io::SparseReal& lower, const Eigen::VectorXd& x) {
+    return x.dot(lower.selfadjointView<Eigen::Lower>() * x);
+}
+
+WheelsetStiffness wheelset_stiffness(const WheelsetParts& p, const mesh::SectionMesh& m, const models::Material& material) {
+    std::vector<int> owner(static_cast<size_t>(m.num_elements()), 0);  // 0 axle, 1 discs, 2 wheels
+    for (int e = 0; e < m.num_elements(); ++e)
+        for (int i = 0; i < m.elements.cols(); ++i) {  // a wheel's node wins, then a disc's
+            const int q = p.part[m.elements(e, i)];
+            owner[e] = std::max(owner[e], q == 1 || q == 2 ? 2 : q == 3 ? 1 : 0);
+        }
     WheelsetStiffness out;
     for (int h = 0; h <= 1; ++h) {
-        std::vector<Eigen::Triplet<double, int>> trip[3];  // axle, discs, wheels
-        for (int e = 0; e < m.num_elements(); ++e) {
-            int owner = 0;  // the index into trip: a wheel's node wins, then a disc's
-            for (int i = 0; i < m.elements.cols(); ++i) {
-                const int q = p.part[m.elements(e, i)];
-                owner = std::max(owner, q == 1 || q == 2 ? 2 : q == 3 ? 1 : 0);
-            }
-            const fe::ElementGeometry g = fe::element_geometry(m, e);
-            const fe::DofMatrix k = fe::stiffness(g, D, h, e);
-            for (int a = 0; a < g.n; ++a)
-                for (int b = 0; b < g.n; ++b)
-                    for (int i = 0; i < 3; ++i)
-                        for (int j = 0; j < 3; ++j) {
-                            const int row = 3 * m.elements(e, a) + i, col = 3 * m.elements(e, b) + j;
-                            if (row >= col) trip[owner].emplace_back(row, col, k(3 * a + i, 3 * b + j));
-                        }
-        }
-        io::SparseReal* dest[3] = {&out.axle[h], &out.discs[h], &out.wheels[h]};
-        for (int q = 0; q < 3; ++q) {
-            dest[q]->resize(n, n);
-            dest[q]->setFromTriplets(trip[q].begin(), trip[q].end());
-        }
+        std::vector<io::SparseReal> k = part_stiffness(m, material, h, owner, 3);
+        out.axle[h] = std::move(k[0]);
+        out.discs[h] = std::move(k[1]);
+        out.wheels[h] = std::move(k[2]);
     }
     return out;
 }
@@ -216,9 +231,10 @@ WheelsetShares wheelset_shares(const WheelsetParts& p, const WheelsetStiffness& 
         }
     }
     if (h == 0 || h == 1) {
-        auto energy = [&](const io::SparseReal& K) { return x.dot(K.selfadjointView<Eigen::Lower>() * x); };
-        const double u_axle = energy(k.axle[h]), u_discs = energy(k.discs[h]), u_wheels = energy(k.wheels[h]);
+        const double u_axle = strain_energy(k.axle[h], x), u_discs = strain_energy(k.discs[h], x),
+                     u_wheels = strain_energy(k.wheels[h], x);
         const double u = u_axle + u_discs + u_wheels;
+        s.strain = u;
         if (u > 0) {
             s.axle_strain = std::clamp(u_axle / u, 0.0, 1.0);
             s.disc_strain = std::clamp(u_discs / u, 0.0, 1.0);

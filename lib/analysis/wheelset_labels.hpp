@@ -43,6 +43,13 @@ struct WheelsetParts {
 // numbers named), or a wheel cannot be separated from the axle.
 WheelsetParts wheelset_parts(const mesh::SectionMesh& mesh);
 
+// The lower triangle of the elastic stiffness of harmonic h (real form, the section's 3
+// DOFs per node) assembled over each part's elements: owner[e] in 0..parts-1.
+std::vector<io::SparseReal> part_stiffness(const mesh::SectionMesh& mesh, const models::Material& material, int h,
+                                           const std::vector<int>& owner, int parts);
+// x^T K x from the lower triangle of a symmetric K (twice the strain energy).
+double strain_energy(const io::SparseReal& lower, const Eigen::VectorXd& x);
+
 // The elastic stiffness of harmonics 0 and 1 split between the axle's elements and the
 // wheels' (an element is a wheel's when any of its nodes is: the hub's elements on the
 // seat). Kinetic energy cannot tell an axle mode from a wheel mode the axle follows (the
@@ -63,6 +70,7 @@ struct WheelsetShares {
     double axle = 0;          // axle's share of the kinetic energy
     double axle_strain = 0;   // axle's (shaft's) share of the strain energy (h <= 1; 0 otherwise)
     double disc_strain = 0;   // the brake discs' share of it (h <= 1; 0 otherwise)
+    double strain = 0;        // x^T K_h x of the whole (h <= 1; 0 otherwise)
     double rigid_wheels = 0;  // share of the wheels' energy in their rigid-body motion of harmonic h
     double correlation = 0;   // <wheel 1, mirror of wheel 2> / (|wheel 1| |wheel 2|), in [-1, 1]
     double wheel_energy[3] = {0, 0, 0};  // the wheels' kinetic energy per component (r, theta, z)

@@ -87,8 +87,6 @@ void canonical_rigid_modes(ModalMatrices& out, const io::SparseReal& M) {
     if ((inside - R).norm() > 1e-6 * R.norm()) return;
     const int order[6] = {2, 5, 0, 1, 3, 4};  // h = 0: tz rz; h = 1: tx ty rx ry
     const int harmonic[6] = {0, 0, 1, 1, 1, 1};
-    using analysis::Family;
-    const Family shape[6] = {Family::Axial, Family::Circumferential, Family::Radial, Family::Radial, Family::Axial, Family::Axial};
     Eigen::MatrixXd Q(R.rows(), 6);
     for (int j = 0; j < 6; ++j) {
         Eigen::VectorXd v = R.col(order[j]);
@@ -104,7 +102,6 @@ void canonical_rigid_modes(ModalMatrices& out, const io::SparseReal& M) {
         md.nc = 0;
         md.pair = -1;
         md.h_fraction = 1;
-        md.shape_family = shape[j];
         md.wheels = analysis::Wheels::None;  // a rebuilt rigid motion: the file's parity was another vector's
     }
 }
@@ -236,9 +233,6 @@ ModalMatrices assemble_modal(const Fe3dMatrices& m, const ModalBasis& basis, con
     for (Eigen::Index j = 0; j < k; ++j) {
         ModalBasisMode md = basis.modes[selected[j]];
         md.pair = md.pair >= 0 ? position[md.pair] : -1;
-        // A rigid mode left as the solver gave it (not all six in the basis): axial, as the
-        // tilts that the rotation gives a frequency to.
-        md.shape_family = md.family == analysis::Family::Rigid ? analysis::Family::Axial : md.family;
         if (basis.modes[selected[j]].pair >= 0 && md.pair < 0)
             throw UsageError("the basis selection splits the degenerate pair of mode " + std::to_string(md.number));
         out.modes.push_back(md);

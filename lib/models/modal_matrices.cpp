@@ -36,7 +36,7 @@ std::vector<std::int64_t> column(const io::MatFile& f, const std::string& name, 
 }  // namespace
 
 void put_basis_labels(io::MatFile& file, const std::vector<ModalBasisMode>& modes) {
-    std::vector<std::int64_t> number, pair, quadrature, sense, shape_family;
+    std::vector<std::int64_t> number, pair, quadrature, sense;
     std::vector<analysis::ModeTableRow> rows;
     Eigen::MatrixXd purity(static_cast<Eigen::Index>(modes.size()), 1);
     for (size_t i = 0; i < modes.size(); ++i) {
@@ -45,7 +45,6 @@ void put_basis_labels(io::MatFile& file, const std::vector<ModalBasisMode>& mode
         pair.push_back(b.pair + 1);
         quadrature.push_back(b.quadrature + 1);
         sense.push_back(b.sense);
-        shape_family.push_back(static_cast<std::int64_t>(b.shape_family));
         analysis::ModeTableRow r;
         r.h = b.h;
         r.freq_hz = b.freq_hz;
@@ -61,7 +60,6 @@ void put_basis_labels(io::MatFile& file, const std::vector<ModalBasisMode>& mode
     file.set("pair", io::IntArray::column(pair));
     file.set("quadrature", io::IntArray::column(quadrature));
     file.set("sense", io::IntArray::column(sense));
-    file.set("shape_family", io::IntArray::column(shape_family));
     file.set("h_fraction", purity);
 }
 
@@ -126,9 +124,8 @@ ModalMatrices get_modal_matrices(const io::MatFile& file) {
 
     const auto number = column(file, "basis_modes", k), h = column(file, "h", k), nc = column(file, "nc", k),
                fam = column(file, "family", k), mult = column(file, "multiplicity", k), pair = column(file, "pair", k),
-               quad = column(file, "quadrature", k), sense = column(file, "sense", k),
-               shape = column(file, "shape_family", k);
-    const auto wheels = file.has("wheels") ? column(file, "wheels", k) : decltype(shape){};
+               quad = column(file, "quadrature", k), sense = column(file, "sense", k);
+    const auto wheels = file.has("wheels") ? column(file, "wheels", k) : decltype(sense){};
     const Eigen::MatrixXd& freq = file.dense("freq_hz");
     const Eigen::MatrixXd& purity = file.dense("h_fraction");
     if (freq.size() != k || purity.size() != k)
@@ -153,8 +150,6 @@ ModalMatrices get_modal_matrices(const io::MatFile& file) {
             throw DataError("quadrature, sense: invalid" + where);
         b.quadrature = static_cast<int>(quad[i]) - 1;
         b.sense = static_cast<int>(sense[i]);
-        if (shape[i] < 1 || !analysis::is_family_code(shape[i])) throw DataError("shape_family: not an elastic family code" + where);
-        b.shape_family = static_cast<analysis::Family>(shape[i]);
         if (!wheels.empty()) {
             if (wheels[i] < 0 || wheels[i] > static_cast<int>(analysis::Wheels::Mixed)) throw DataError("wheels: unknown code" + where);
             b.wheels = static_cast<analysis::Wheels>(wheels[i]);

@@ -14,7 +14,7 @@
 //   basis_modes  the 1-based numbers of the basis modes in their modes file
 //   freq_hz, h, nc, family (codes, family_names), multiplicity, pair (1-based within the
 //   basis, 0 none), h_fraction: the basis modes' labels (as in a modes container);
-//   quadrature (1-based, 0 none), sense: the travelling-wave partners; shape_family (ModalBasisMode)
+//   quadrature (1-based, 0 none), sense: the travelling-wave partners
 //   Phi  the basis (n x m, M-orthonormal, Cartesian DOFs 3a + {x,y,z}): shapes x = Phi z
 //   mesh_*  the solid mesh
 // M, K, G, Ks, ... are dense: Model 2 is small by construction.
@@ -44,11 +44,6 @@ struct ModalBasisMode {
     // wheel also the two halves of a split pair. Set by assemble_modal from the 3-D shapes.
     int quadrature = -1;
     int sense = 0;
-    // The family of the mode's shape (the motion it describes): the family itself for an
-    // elastic mode; for a rigid one the motion's (tilts and axial translation axial, in-plane
-    // translations radial, turning about the axis circumferential), which names a root that
-    // the rotation gives a frequency to (the tilts' gyroscopic whirl) as Models 1 and 3 do.
-    analysis::Family shape_family = analysis::Family::Axial;
     // A wheelset's basis mode: its wheels' mirror parity (None for a single wheel); written
     // as the column `wheels` only when some mode has one.
     analysis::Wheels wheels = analysis::Wheels::None;

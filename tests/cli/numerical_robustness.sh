@@ -137,7 +137,8 @@ PY
 # The free wheel (Model 3) has exactly 2 rigid modes in h = 0 (axial shift, spin) and one
 # pair in h = 1 (translation and tilt, each double), at 0 Hz to round-off, the first elastic
 # mode far above. At speed (prestress) the translations and spin stay at 0 and the tilt
-# whirls forward at Omega Ip / It, Ip and It computed here from the section's geometry.
+# whirls forward at Omega Ip / It, Ip and It computed here from the section's geometry;
+# it is still a rigid motion (no strain), so it is labelled rigid.
 awk_check "modes axi: rigid modes h = 0: 2, h = 1: 2 (pairs), at 0 Hz" axi_modes.tsv '
     NR == 1 { next }
     $5 == "rigid" { n[$3]++; if ($2 > 1e-2) print "rigid mode " $1 " at " $2 " Hz" }
@@ -169,21 +170,26 @@ bad = []
 rows = list(csv.DictReader(open(sys.argv[2]), delimiter='\t'))
 for s in sorted(set(float(r['omega_rad_s']) for r in rows)):
     at = [r for r in rows if float(r['omega_rad_s']) == s]
-    zero = [r for r in at if r['family'] == 'rigid']
-    for r in zero:
-        if float(r['freq_hz']) > max(float(r['error_hz']), 1e-6): bad.append('Omega %g: rigid root at %s Hz, error %s' % (s, r['freq_hz'], r['error_hz']))
+    rigid = [r for r in at if r['family'] == 'rigid']
+    zero = [r for r in rigid if float(r['freq_hz']) <= max(float(r['error_hz']), 1e-6)]
+    moving = [r for r in rigid if r not in zero]
+    for r in rigid:
         if float(r['growth_1_s']) != 0: bad.append('Omega %g: rigid root grows' % s)
     n0 = sum(1 for r in zero if r['h'] == '0'); n1 = sum(1 for r in zero if r['h'] == '1')
     # h = 0: axial shift and spin (the +-omega half kept); h = 1: +-omega of the translation
     # pair and of the tilt at rest (4), the tilt's whirl leaving 0 at speed (3).
     want1 = 4 if s == 0 else 3
-    if n0 != 2 or n1 != want1: bad.append('Omega %g: %d rigid roots in h = 0, %d in h = 1 (expected 2, %d)' % (s, n0, n1, want1))
+    if n0 != 2 or n1 != want1: bad.append('Omega %g: %d rigid roots at 0 Hz in h = 0, %d in h = 1 (expected 2, %d)' % (s, n0, n1, want1))
+    if s == 0 and moving: bad.append('Omega 0: rigid root at %s Hz' % moving[0]['freq_hz'])
     if s > 0:
         want = s * Ip / It / (2 * np.pi)
-        lowest = min((r for r in at if r['h'] == '1' and r['family'] != 'rigid'), key=lambda r: float(r['freq_hz']))
-        f = float(lowest['freq_hz'])
-        if lowest['direction'] != 'forward' or abs(f / want - 1) > 1e-4:
-            bad.append('Omega %g: lowest h = 1 root %s %.6f Hz, tilt whirl Omega Ip/It = %.6f Hz' % (s, lowest['direction'], f, want))
+        if len(moving) != 1 or moving[0]['h'] != '1':
+            bad.append('Omega %g: %d rigid roots at a nonzero frequency, expected the h = 1 tilt whirl alone' % (s, len(moving)))
+            continue
+        whirl = moving[0]
+        f = float(whirl['freq_hz'])
+        if whirl['direction'] != 'forward' or abs(f / want - 1) > 1e-4:
+            bad.append('Omega %g: whirl %s %.6f Hz, tilt whirl Omega Ip/It = %.6f Hz' % (s, whirl['direction'], f, want))
         else:
             print('Omega %g: whirl %.6f Hz, Omega Ip/It %.6f Hz (%.1e)' % (s, f, want, f / want - 1))
 if bad: print('\n'.join(bad))

@@ -182,6 +182,8 @@ TEST(AxisRegularity, RigidModesOfASpinningSolidCylinder) {
         if (r.speed != 1 || std::abs(r.omega.real()) > 2 * expected) continue;
         EXPECT_NEAR(r.omega.imag(), 0.0, 1e-6 * expected);
         (r.h == 0 ? low0 : low1).push_back(r.omega.real());
+        // A rigid motion also at a nonzero frequency (the whirl): no strain, so named rigid.
+        EXPECT_EQ(r.label.family, analysis::Family::Rigid) << "h " << r.h << " " << r.freq_hz() << " Hz";
     }
     std::sort(low1.begin(), low1.end(), [](double a, double b) { return std::abs(a) < std::abs(b); });
     ASSERT_EQ(low0.size(), 2u);

@@ -142,6 +142,7 @@ TEST(Fe3dRotating, RigidMotionsTranslationsSpinAndTheTiltWhirl) {
     ASSERT_NE(best, nullptr);
     EXPECT_EQ(best->direction, analysis::kForward);
     EXPECT_NEAR(best->freq_hz() / whirl_hz, 1.0, 1e-3);
+    EXPECT_EQ(best->label.family, analysis::Family::Rigid);  // a rigid motion at a nonzero frequency
 }
 
 TEST(Fe3dRotating, PaperStiffeningIsSolvedButNotCertified) {

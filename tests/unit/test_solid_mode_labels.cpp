@@ -204,9 +204,14 @@ TEST_P(SolidLabels, RigidMotions) {
     EXPECT_EQ(got.h, 0);
     EXPECT_NEAR(got.h_fraction, 1.0, 1e-12);
     EXPECT_NEAR(got.label.frac_t, 1.0, 1e-12);
-    // The same motions at a frequency above the rigid threshold get a family.
-    EXPECT_EQ(L.label(motion(3), {}, 1.0, analysis::kRigidHz).label.family, Family::Circumferential);
-    EXPECT_EQ(L.label(motion(2), {}, 1.0, analysis::kRigidHz).label.family, Family::Axial);
+    // The same motions at a frequency above the rigid threshold are still rigid: they carry
+    // no strain (as the gyroscopic whirl of a spinning free body). A deformation of the same
+    // harmonic at that frequency gets its family.
+    EXPECT_EQ(L.label(motion(3), {}, 1.0, analysis::kRigidHz).label.family, Family::Rigid);
+    EXPECT_EQ(L.label(motion(2), {}, 1.0, analysis::kRigidHz).label.family, Family::Rigid);
+    Eigen::VectorXd twist = motion(3);  // u_t growing with z: the section twists
+    for (int a = 0; a < m.num_nodes(); ++a) twist.segment<3>(3 * a) *= 1.0 + 10.0 * m.nodes(a, 2);
+    EXPECT_EQ(L.label(twist, {}, 1.0, analysis::kRigidHz).label.family, Family::Circumferential);
 }
 
 TEST_P(SolidLabels, MixtureGivesTheDominantHarmonicAndItsShare) {
