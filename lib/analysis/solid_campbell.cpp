@@ -7,12 +7,74 @@
 #include "core/parallel.hpp"
 #include "core/progress.hpp"
 #include "core/units.hpp"
+#include "solve/gyro_common.hpp"
 #include "solve/gyro_solid.hpp"
 
 #include <algorithm>
 #include <cmath>
+#include <complex>
+#include <numeric>
+#include <vector>
 
 namespace ew::analysis {
+
+namespace {
+
+// A wheelset's coincident roots (its two wheels' modes, split by about 1e-10: below what
+// the solver resolves) are any mix of the mirror-symmetric and antisymmetric shapes. Each
+// such cluster (kReducedClusterTol: these are the reduced model's roots) is
+// M-orthonormalised and turned into parity shapes, symmetric first, as Model 3 does
+// (campbell.cpp), so that the wheels' parity is a label and not chance. A cluster already
+// of one parity each keeps its shapes, only ordered.
+void mirror_parity(const std::vector<int>& mir, const io::SparseReal& M, std::vector<solve::SolidGyroRoot>& roots) {
+    using cd = std::complex<double>;
+    for (size_t i = 0; i < roots.size();) {
+        size_t j = i + 1;
+        while (j < roots.size() &&
+               std::abs(roots[j].omega - roots[j - 1].omega) <= solve::detail::kReducedClusterTol * std::abs(roots[j].omega))
+            ++j;
+        const auto c = static_cast<Eigen::Index>(j - i);
+        if (c >= 2) {
+            Eigen::MatrixXcd X(roots[i].x.size(), c);
+            for (Eigen::Index q = 0; q < c; ++q) X.col(q) = roots[i + static_cast<size_t>(q)].x;
+            const Eigen::MatrixXcd gram = X.adjoint() * (M * X);
+            Eigen::LLT<Eigen::MatrixXcd> llt(gram);
+            if (llt.info() == Eigen::Success) {
+                X = llt.matrixU().solve<Eigen::OnTheRight>(X);
+                Eigen::MatrixXcd SX(X.rows(), c);
+                for (size_t a = 0; a < mir.size(); ++a) {
+                    const Eigen::Index b = mir[a];
+                    SX.row(3 * a) = X.row(3 * b);
+                    SX.row(3 * a + 1) = X.row(3 * b + 1);
+                    SX.row(3 * a + 2) = -X.row(3 * b + 2);
+                }
+                Eigen::MatrixXcd P = X.adjoint() * (M * SX);
+                P = (0.5 * (P + P.adjoint())).eval();
+                const Eigen::MatrixXcd off = P - Eigen::MatrixXcd(P.diagonal().asDiagonal());
+                Eigen::MatrixXcd V;
+                if (off.cwiseAbs().maxCoeff() < 1e-8) {
+                    std::vector<Eigen::Index> order(static_cast<size_t>(c));
+                    std::iota(order.begin(), order.end(), Eigen::Index{0});
+                    std::stable_sort(order.begin(), order.end(), [&](auto a, auto b) { return P(a, a).real() > P(b, b).real(); });
+                    V = Eigen::MatrixXcd::Zero(c, c);
+                    for (Eigen::Index q = 0; q < c; ++q) V(order[static_cast<size_t>(q)], q) = cd(1.0);
+                } else {
+                    Eigen::SelfAdjointEigenSolver<Eigen::MatrixXcd> es(P);
+                    V = es.eigenvectors().rowwise().reverse();  // ascending: symmetric (+1) first
+                }
+                X = (X * V).eval();
+                for (Eigen::Index q = 0; q < c; ++q) {
+                    Eigen::VectorXcd x = X.col(q);
+                    solve::detail::normalise_mode(x, M);
+                    roots[i + static_cast<size_t>(q)].x = std::move(x);
+                }
+            }
+        }
+        i = j;
+    }
+}
+
+}  // namespace
 
 CampbellRoot label_solid_root(int speed, std::complex<double> omega, const Eigen::VectorXd& xr,
                               const Eigen::VectorXd& xi, const SolidModeLabeller& labeller) {
@@ -65,6 +127,7 @@ CampbellResult campbell_solid(const models::Fe3dMatrices& m, const CampbellSpec&
     Progress sweep("campbell: speeds", ns);
     auto point = [&](int s, int) {
         sol[s] = solver.solve(spec.Omega[s]);
+        if (labeller.wheelset()) mirror_parity(labeller.mirror(), m.M, sol[s].roots);
         for (auto& gr : sol[s].roots) {
             Eigen::VectorXd xr = gr.x.real(), xi = gr.x.imag();
             gr.x.resize(0);

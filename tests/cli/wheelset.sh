@@ -53,6 +53,16 @@ cp run.out ws3d_camp.tsv
 header_is ws3d_camp.tsv speed_kmh omega_rad_s h direction freq_hz growth_1_s nc family error_hz wheels
 n=$(awk -F'\t' 'NR > 1 && $8 == "axle-torsion" && $10 == "antisymmetric"' ws3d_camp.tsv | wc -l)
 [ "$n" = 3 ] && pass || fail "Model 2 wheelset: $n antisymmetric axle-torsion roots at 0, 150, 300 km/h, expected 3"
+# Model 1 at speed: the two wheels' h >= 2 waves coincide (split below the solver's
+# resolution) and are turned into mirror-parity shapes, as Model 3's are: each coincident
+# group of roots (speed, h, frequency: at rest both directions) holds as many symmetric as
+# antisymmetric roots.
+run_ok "fe3d wheelset campbell" -- campbell --speed 0:300:150 --fmax 700 --tsv -i ws3d.f3.mat
+cp run.out ws3d_c.tsv
+awk_check "Model 1 wheelset Campbell: coincident h >= 2 roots not in parity pairs" ws3d_c.tsv '
+    NR > 1 && $3 >= 2 { k = $1 " h" $3 " " sprintf("%.4f", $5); n[k]++; if ($10 == "symmetric") s[k]++; else if ($10 == "antisymmetric") a[k]++ }
+    END { for (k in n) { m++; if (s[k] != a[k]) print k ": " s[k] + 0 " symmetric, " a[k] + 0 " antisymmetric of " n[k] }
+          if (m < 5) print m " groups" }'
 
 # Model 3 on the wheelset: 2 rigid modes at h = 0 and at h = 1, none at h = 2.
 run_ok "assemble wheelset" -- assemble --harmonics 0:2 -i ws.mat -o wsax.mat
@@ -99,7 +109,7 @@ out=$(awk -F'\t' '
     }
     END { if (m < 14 || m2 < 4) print m " elastic modes, " m2 " of h >= 2" }' wsq_axi.tsv wsq_3d.tsv 2>&1)
 [ -z "$out" ] && pass || fail "Model 1 vs Model 3 wheelset labels: $out"
- a misspelt one is a usage error listing them.
+# frf's --loss names the wheelset's families; a misspelt one is a usage error listing them.
 run_ok "frf wheelset, loss by axle family" -- frf -i wsax.mat --f 50:200 --ppd 20 --loss 'axle-bending:h1=5e-2,axle-torsion=1e-2' --tsv -o f.tsv
 frf -i wsax.mat --f 50:200 --loss 'axle-bend=1e-2' > /dev/null 2> err.txt; rc=$?
 [ $rc = 2 ] && grep -q "axle-torsion" err.txt && pass || fail "frf --loss axle-bend: rc $rc $(cat err.txt)"
