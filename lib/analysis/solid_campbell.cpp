@@ -2,6 +2,7 @@
 
 #include "analysis/axi_modes.hpp"
 #include "analysis/solid_mode_labels.hpp"
+#include "analysis/wheelset_labels.hpp"
 #include "core/errors.hpp"
 #include "core/memory_budget.hpp"
 #include "core/parallel.hpp"
@@ -12,8 +13,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <complex>
-#include <numeric>
 #include <vector>
 
 namespace ew::analysis {
@@ -27,7 +26,6 @@ namespace {
 // (campbell.cpp), so that the wheels' parity is a label and not chance. A cluster already
 // of one parity each keeps its shapes, only ordered.
 void mirror_parity(const std::vector<int>& mir, const io::SparseReal& M, std::vector<solve::SolidGyroRoot>& roots) {
-    using cd = std::complex<double>;
     for (size_t i = 0; i < roots.size();) {
         size_t j = i + 1;
         while (j < roots.size() &&
@@ -37,32 +35,12 @@ void mirror_parity(const std::vector<int>& mir, const io::SparseReal& M, std::ve
         if (c >= 2) {
             Eigen::MatrixXcd X(roots[i].x.size(), c);
             for (Eigen::Index q = 0; q < c; ++q) X.col(q) = roots[i + static_cast<size_t>(q)].x;
-            const Eigen::MatrixXcd gram = X.adjoint() * (M * X);
-            Eigen::LLT<Eigen::MatrixXcd> llt(gram);
+            // M-orthonormal (Cholesky of the Gram matrix): any basis of a degenerate root's
+            // space is one of its modes.
+            Eigen::LLT<Eigen::MatrixXcd> llt(Eigen::MatrixXcd(X.adjoint() * (M * X)));
             if (llt.info() == Eigen::Success) {
                 X = llt.matrixU().solve<Eigen::OnTheRight>(X);
-                Eigen::MatrixXcd SX(X.rows(), c);
-                for (size_t a = 0; a < mir.size(); ++a) {
-                    const Eigen::Index b = mir[a];
-                    SX.row(3 * a) = X.row(3 * b);
-                    SX.row(3 * a + 1) = X.row(3 * b + 1);
-                    SX.row(3 * a + 2) = -X.row(3 * b + 2);
-                }
-                Eigen::MatrixXcd P = X.adjoint() * (M * SX);
-                P = (0.5 * (P + P.adjoint())).eval();
-                const Eigen::MatrixXcd off = P - Eigen::MatrixXcd(P.diagonal().asDiagonal());
-                Eigen::MatrixXcd V;
-                if (off.cwiseAbs().maxCoeff() < 1e-8) {
-                    std::vector<Eigen::Index> order(static_cast<size_t>(c));
-                    std::iota(order.begin(), order.end(), Eigen::Index{0});
-                    std::stable_sort(order.begin(), order.end(), [&](auto a, auto b) { return P(a, a).real() > P(b, b).real(); });
-                    V = Eigen::MatrixXcd::Zero(c, c);
-                    for (Eigen::Index q = 0; q < c; ++q) V(order[static_cast<size_t>(q)], q) = cd(1.0);
-                } else {
-                    Eigen::SelfAdjointEigenSolver<Eigen::MatrixXcd> es(P);
-                    V = es.eigenvectors().rowwise().reverse();  // ascending: symmetric (+1) first
-                }
-                X = (X * V).eval();
+                split_mirror_cluster(mir, M, X);
                 for (Eigen::Index q = 0; q < c; ++q) {
                     Eigen::VectorXcd x = X.col(q);
                     solve::detail::normalise_mode(x, M);

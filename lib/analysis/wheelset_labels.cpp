@@ -273,44 +273,48 @@ WheelsetShares wheelset_shares(const WheelsetParts& p, const WheelsetStiffness& 
     return s;
 }
 
+template <class Matrix>
+void split_mirror_cluster(const std::vector<int>& mir, const io::SparseReal& M, Matrix& X) {
+    const Eigen::Index c = X.cols();
+    if (c < 2) return;
+    Matrix SX(X.rows(), c);
+    for (size_t a = 0; a < mir.size(); ++a) {
+        const Eigen::Index b = mir[a];
+        SX.row(3 * a) = X.row(3 * b);
+        SX.row(3 * a + 1) = X.row(3 * b + 1);
+        SX.row(3 * a + 2) = -X.row(3 * b + 2);
+    }
+    Matrix P = X.adjoint() * (M * SX);
+    P = (0.5 * (P + P.adjoint())).eval();
+    // Already of one parity each (a 3-D model's +-h pair of one parity, in the canonical
+    // basis the solver gave it): only ordered, symmetric first, so that the basis stays.
+    const Matrix off = P - Matrix(P.diagonal().asDiagonal());
+    if (off.cwiseAbs().maxCoeff() < 1e-8 && (P.diagonal().cwiseAbs().array() - 1).abs().maxCoeff() < 1e-8) {
+        std::vector<Eigen::Index> order(static_cast<size_t>(c));
+        std::iota(order.begin(), order.end(), Eigen::Index{0});
+        std::stable_sort(order.begin(), order.end(), [&](auto a, auto b) { return std::real(P(a, a)) > std::real(P(b, b)); });
+        const Matrix Y = X;
+        for (Eigen::Index q = 0; q < c; ++q) X.col(q) = Y.col(order[static_cast<size_t>(q)]);
+        return;
+    }
+    Eigen::SelfAdjointEigenSolver<Matrix> es(P);
+    X = (X * es.eigenvectors().rowwise().reverse()).eval();  // ascending: symmetric (+1) first
+}
+template void split_mirror_cluster(const std::vector<int>&, const io::SparseReal&, Eigen::MatrixXd&);
+template void split_mirror_cluster(const std::vector<int>&, const io::SparseReal&, Eigen::MatrixXcd&);
+
 void split_mirror_clusters(const std::vector<int>& mir, const io::SparseReal& M, const Eigen::VectorXd& lambda,
                            Eigen::MatrixXd& X, double rel_tol) {
-    if (X.cols() < 2) return;
     const Eigen::Index k = X.cols();
-    const double scale = std::max(1.0, lambda.cwiseAbs().maxCoeff());
+    const double scale = std::max(1.0, k > 0 ? lambda.cwiseAbs().maxCoeff() : 0.0);
     for (Eigen::Index i = 0; i < k;) {
         Eigen::Index j = i + 1;
         while (j < k && std::abs(lambda[j] - lambda[i]) <= rel_tol * std::max(std::abs(lambda[i]), 1e-12 * scale)) ++j;
         if (j - i >= 2) {
-            const Eigen::Index c = j - i;
-            Eigen::MatrixXd SX(X.rows(), c);
-            for (Eigen::Index q = 0; q < c; ++q)
-                for (size_t a = 0; a < mir.size(); ++a) {
-                    const Eigen::Index b = mir[a];
-                    SX(3 * a, q) = X(3 * b, i + q);
-                    SX(3 * a + 1, q) = X(3 * b + 1, i + q);
-                    SX(3 * a + 2, q) = -X(3 * b + 2, i + q);
-                }
-            Eigen::MatrixXd P = X.middleCols(i, c).transpose() * (M * SX);
-            P = (0.5 * (P + P.transpose())).eval();
-            // Already of one parity each (a 3-D model's +-h pair of one parity, in the
-            // canonical basis the solver gave it): only ordered, symmetric first, so that
-            // the basis stays the canonical one.
-            const Eigen::MatrixXd off = P - Eigen::MatrixXd(P.diagonal().asDiagonal());
-            if (off.cwiseAbs().maxCoeff() < 1e-8 && (P.diagonal().cwiseAbs().array() - 1).abs().maxCoeff() < 1e-8) {
-                std::vector<Eigen::Index> order(static_cast<size_t>(c));
-                std::iota(order.begin(), order.end(), Eigen::Index{0});
-                std::stable_sort(order.begin(), order.end(), [&](auto a, auto b) { return P(a, a) > P(b, b); });
-                const Eigen::MatrixXd Y = X.middleCols(i, c);
-                for (Eigen::Index q = 0; q < c; ++q) X.col(i + q) = Y.col(order[static_cast<size_t>(q)]);
-                i = j;
-                continue;
-            }
-            Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> es(P);
-            // Ascending eigenvalues: reverse, symmetric (+1) first.
-            Eigen::MatrixXd V = es.eigenvectors().rowwise().reverse();
-            X.middleCols(i, c) = (X.middleCols(i, c) * V).eval();
-            for (Eigen::Index q = 0; q < c; ++q) solve::normalise_sign(X.col(i + q));
+            Eigen::MatrixXd cluster = X.middleCols(i, j - i);
+            split_mirror_cluster(mir, M, cluster);
+            X.middleCols(i, j - i) = cluster;
+            for (Eigen::Index q = i; q < j; ++q) solve::normalise_sign(X.col(q));
         }
         i = j;
     }

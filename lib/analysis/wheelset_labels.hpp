@@ -91,6 +91,13 @@ WheelsetShares wheelset_shares(const WheelsetParts& parts, const WheelsetStiffne
 // shares up to 0.49 for the wheels' modes, 0.59 and up for the axle's, at 20 and 30 mm).
 inline constexpr double kAxleStrainShare = 0.55, kRigidWheelShare = 0.9, kParityCorrelation = 0.5;
 
+// One cluster: the M-orthonormal columns X (any basis of one eigenvalue's space) turned
+// into mirror-parity vectors, symmetric first, still M-orthonormal; a cluster already of
+// one parity each is only ordered. Real (modes at rest) or complex (roots at speed)
+// shapes, Eigen::MatrixXd or Eigen::MatrixXcd; `mirror` as below.
+template <class Matrix>
+void split_mirror_cluster(const std::vector<int>& mirror, const io::SparseReal& M, Matrix& X);
+
 // Eigenvectors of a mirror-symmetric problem whose frequencies coincide (the two wheels'
 // h >= 2 modes barely couple through the axle: their split is below round-off) are any mix
 // of the symmetric and antisymmetric ones. Rotates each cluster of columns of X whose

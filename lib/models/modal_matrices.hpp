@@ -62,7 +62,7 @@ struct ModalMatrices {
 
 void put_modal_matrices(io::MatFile& file, const ModalMatrices& m);
 // The basis modes' columns (basis_modes, the mode table, pair, quadrature, sense,
-// shape_family, h_fraction), as put_modal_matrices writes them.
+// h_fraction), as put_modal_matrices writes them.
 void put_basis_labels(io::MatFile& file, const std::vector<ModalBasisMode>& modes);
 // DataError on inconsistent sizes, non-finite values, M not the identity within 1e-8,
 // G not skew, K/B2/Kg not symmetric (within 1e-8 of their largest entry), Phi not sized
