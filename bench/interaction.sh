@@ -10,7 +10,7 @@
 # Prints Markdown on stdout (also $WORKDIR/tables.md); exit 1 if a stage failed.
 set -uo pipefail
 here=$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)
-. "$here/fe3d.sh"  # timed, ok, wall_s, rss_mb, load_at, row
+. "$here/lib_timing.sh"  # timed, row, table_head, built_in_wheel_h10
 
 bin=${1:-$here/../install/bin}
 work=${2:-${TMPDIR:-/tmp}/ew-interaction}
@@ -18,8 +18,7 @@ mkdir -p "$work"
 export PATH="$bin:$PATH"
 failed=0
 
-timed mesh profile2mesh -o "$work/wheel.mesh.mat" || exit 1
-timed axi10 assemble --harmonics 0:10 -i "$work/wheel.mesh.mat" -o "$work/wheel.axi.mat" || exit 1
+built_in_wheel_h10 || exit 1
 timed frf2000 frf --speed 300 --freq 10:5007.5:2.5 -i "$work/wheel.axi.mat" -o "$work/frf300.mat" || exit 1
 if command -v track > /dev/null; then
     track_from="the track tool's default track (ballasted, discrete support), 5 Hz - 6 kHz"
@@ -38,8 +37,7 @@ timed int_bands interaction --wheel "$work/frf300.mat" --track "$work/track.mat"
     echo
     echo "Track: $track_from. $(uname -m), $(nproc) cores; load (1 min) at each stage's start."
     echo
-    echo "| stage | wall [s] | peak RSS [MB] | load | target |"
-    echo "|---|---|---|---|---|"
+    table_head
     row frf2000 "frf: the wheel's receptances, 2000 frequencies (for reference)"
     for k in 1 2 3; do row "int_$k" "interaction: container, 2000 frequencies (run $k)" "< 2 s"; done
     row int_bands "interaction --bands" "< 2 s"

@@ -9,7 +9,7 @@
 # Prints Markdown on stdout (also $WORKDIR/tables.md); exit 1 if a stage failed.
 set -uo pipefail
 here=$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)
-. "$here/fe3d.sh"  # timed, ok, wall_s, rss_mb, load_at, row
+. "$here/lib_timing.sh"  # timed, row, table_head, built_in_wheel_h10
 
 bin=${1:-$here/../install/bin}
 work=${2:-${TMPDIR:-/tmp}/ew-rollnoise}
@@ -17,8 +17,7 @@ mkdir -p "$work"
 export PATH="$bin:$PATH"
 failed=0
 
-timed mesh profile2mesh -o "$work/wheel.mesh.mat" || exit 1
-timed axi10 assemble --harmonics 0:10 -i "$work/wheel.mesh.mat" -o "$work/wheel.axi.mat" || exit 1
+built_in_wheel_h10 || exit 1
 for k in 1 2; do
     timed "frf_$k" frf --speed 200 --f 10:5000 -i "$work/wheel.axi.mat" -o "$work/frf200.mat" || exit 1
     timed "track_$k" track --f 10:5000 -o "$work/track.mat" || exit 1
@@ -34,8 +33,7 @@ chain() { awk -v a="$(wall_s "frf_$1")" -v b="$(wall_s "track_$1")" -v c="$(wall
     echo
     echo "$(uname -m), $(nproc) cores; load (1 min) at each stage's start; --threads default (all cores) unless said."
     echo
-    echo "| stage | wall [s] | peak RSS [MB] | load | target |"
-    echo "|---|---|---|---|---|"
+    table_head
     for k in 1 2; do
         row "frf_$k" "frf: receptances at the contact, 10 Hz - 5 kHz (run $k)"
         row "track_$k" "track: default ballasted track, discrete (run $k)"

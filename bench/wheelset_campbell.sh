@@ -7,7 +7,7 @@
 #   bench/wheelset_campbell.sh [BIN [WORKDIR]]   BIN: the tools (default <repo>/install/bin)
 # Prints Markdown on stdout (also $WORKDIR/tables.md); exit 1 if a stage failed.
 set -uo pipefail
-. "$(dirname "${BASH_SOURCE[0]}")/fe3d.sh"  # timed, ok, wall_s, rss_mb, load_at, row
+. "$(dirname "${BASH_SOURCE[0]}")/lib_timing.sh"  # timed, ok, wall_s, rss_mb, load_at, row
 
 bin=${1:-$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)/install/bin}
 work=${2:-${TMPDIR:-/tmp}/ew-wheelset-campbell}

@@ -139,4 +139,23 @@ double a_weighted_total(const Eigen::VectorXd& centres, const Eigen::VectorXd& l
     return s > 0 ? 10 * std::log10(s) : -std::numeric_limits<double>::infinity();
 }
 
+BandLevels band_levels(const BandNoise& b) {
+    const Eigen::Index M = b.W.rows();
+    BandLevels L;
+    L.LW.resize(M, kComponents), L.Lp.resize(M, kComponents), L.LW_total.resize(M), L.Lp_total.resize(M);
+    for (Eigen::Index k = 0; k < M; ++k) {
+        for (int c = 0; c < kComponents; ++c) L.LW(k, c) = power_level(b.W(k, c)), L.Lp(k, c) = pressure_level(b.p2(k, c));
+        L.LW_total(k) = power_level(b.W.row(k).sum()), L.Lp_total(k) = pressure_level(b.p2.row(k).sum());
+    }
+    return L;
+}
+
+Eigen::MatrixXd a_weighted_totals(const Eigen::VectorXd& centres, const Eigen::MatrixXd& levels,
+                                  const Eigen::VectorXd& total) {
+    Eigen::MatrixXd A(1, kComponents + 1);
+    for (int c = 0; c < kComponents; ++c) A(0, c) = a_weighted_total(centres, levels.col(c));
+    A(0, kComponents) = a_weighted_total(centres, total);
+    return A;
+}
+
 }  // namespace ew::noise

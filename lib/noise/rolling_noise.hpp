@@ -69,4 +69,15 @@ double pressure_level(double p2);
 // The A-weighted total of band levels at the centres: 10 log10 sum 10^((L + A(f)) / 10).
 double a_weighted_total(const Eigen::VectorXd& centres, const Eigen::VectorXd& levels);
 
+// The levels of a BandNoise per band [dB]: power and pressure of each component (M x
+// kComponents) and of their sum (M).
+struct BandLevels {
+    Eigen::MatrixXd LW, Lp;
+    Eigen::VectorXd LW_total, Lp_total;
+};
+BandLevels band_levels(const BandNoise& b);
+// 1 x (kComponents + 1): the A-weighted totals of each component's levels, then of `total`.
+Eigen::MatrixXd a_weighted_totals(const Eigen::VectorXd& centres, const Eigen::MatrixXd& levels,
+                                  const Eigen::VectorXd& total);
+
 }  // namespace ew::noise

@@ -147,7 +147,7 @@ FrfResult frf_axi(const models::AxiMatrices& m, const FrfSpec& spec) {
     r.harmonics = hs;
 
     const double f_hi = spec.frequencies_hz.empty() ? spec.grid.f_hi : spec.frequencies_hz.back();
-    const double basis_fmax = spec.basis_fmax_hz > 0 ? spec.basis_fmax_hz : std::max(2.0 * f_hi, f_hi + 2000.0);
+    const double basis_fmax = spec.basis_fmax_hz > 0 ? spec.basis_fmax_hz : default_basis_fmax_hz(f_hi);
     const Eigen::Index n = 3 * static_cast<Eigen::Index>(m.mesh.num_nodes());
     const Eigen::MatrixXd Ef = section_point_vectors(r.force_point.nodes, r.force_point.weights, n),
                           Er = section_point_vectors(r.response_point.nodes, r.response_point.weights, n);

@@ -12,6 +12,7 @@
 #include "response/damping.hpp"
 
 #include <Eigen/Dense>
+#include <algorithm>
 #include <vector>
 
 namespace ew::response {
@@ -30,6 +31,10 @@ struct AxiHarmonic {
     Eigen::MatrixXd X;
     std::vector<io::ModeLabel> labels;
 };
+
+// The Ritz basis' top when none is given, for a band ending at f_hi: twice the band's top,
+// at least 2 kHz above it (frf's default; rollnoise rebuilds the same basis from it).
+inline double default_basis_fmax_hz(double f_hi) { return std::max(2.0 * f_hi, f_hi + 2000.0); }
 
 // Ef_full, Er_full: n x 3 unit loads (r, t, z) at the force and response points.
 AxiHarmonic build_axi_harmonic(const models::AxiMatrices& m, int h, double Omega, double basis_fmax_hz,

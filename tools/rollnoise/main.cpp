@@ -9,58 +9,17 @@
 #include "noise/a_weighting.hpp"
 #include "noise/rolling_noise.hpp"
 #include "noise/rollnoise_container.hpp"
+#include "noise/rollnoise_run.hpp"
 #include "noise/wheel_bem.hpp"
 #include "noise/wheel_radiation.hpp"
 #include "response/contact_receptances.hpp"
-#include "solve/memory_estimates.hpp"
+#include "response/frf_axi_harmonic.hpp"
 
 #include <chrono>
 #include <cmath>
-#include <sstream>
 
 using namespace ew;
 using io::text::fmt;
-
-namespace {
-
-struct Run {
-    noise::BandNoise b;
-    noise::WheelRadiator::Result wheel;
-    double wheel_check = 0, rail_check = 0;
-};
-
-// The wheel's radiation and the bands of one interaction run, with the checks that the
-// wheel and the track given are the ones the interaction used.
-Run run_one(const noise::InteractionRun& r, const noise::WheelRadiator& wheel, const response::TrackAtContact& track,
-            const noise::InteractionInput& in, const noise::TrackInput& t, const Eigen::VectorXd& bands,
-            const noise::NoiseGeometry& g, const std::string& what, const noise::WheelBem* bem) {
-    Run out;
-    out.wheel = wheel.radiate(r.freq_hz, r.F, bem);
-    const Eigen::Index N = r.freq_hz.size();
-    Eigen::MatrixX2cd uW(N, 2), uR(N, 2);
-    for (Eigen::Index k = 0; k < N; ++k) {
-        const std::complex<double> iw(0, units::hz_to_rad(r.freq_hz(k)));
-        uW.row(k) = r.vW.row(k) / iw;
-        uR.row(k) = r.vR.row(k) / iw;
-    }
-    out.wheel_check = std::max(noise::relative_difference(out.wheel.u_contact.col(0), uW.col(0)),
-                               noise::relative_difference(out.wheel.u_contact.col(1), uW.col(1)));
-    const response::ContactReceptances A =
-        response::interpolate_receptances(track.A, r.freq_hz, "the track's receptance (" + what + ")");
-    Eigen::VectorXcd uRv(N);
-    for (Eigen::Index k = 0; k < N; ++k) uRv(k) = (A.A[static_cast<size_t>(k)] * r.F.row(k).transpose())(0);
-    out.rail_check = noise::relative_difference(uRv, uR.col(0));
-    noise::ContactSpectra c;
-    c.freq_hz = r.freq_hz, c.F = r.F, c.vR = r.vR;
-    c.wheel_axial = out.wheel.axial, c.wheel_radial = out.wheel.radial, c.wheel_surface = out.wheel.surface_ms;
-    if (wheel.wheelset()) c.wheel_parts = out.wheel.parts, c.near_part = wheel.contact() == 2 ? 1 : 0;
-    out.b = noise::band_noise(c, in.excitation, bands, t.decay, t.sleepers, g);
-    return out;
-}
-
-std::string level_text(double L) { return std::isfinite(L) ? fmt("%.3f", L) : std::string("-"); }
-
-}  // namespace
 
 int main(int argc, char** argv) {
     cli::Spec spec;
@@ -154,22 +113,13 @@ int main(int argc, char** argv) {
         const response::TrackAtContact track = response::track_at_contact(tf, in.track_position, a.str("track"));
         const io::MatFile wf = ctx.read_container_file(a.str("wheel"));
         io::expect_kind(wf, "axi-matrices", a.str("wheel"));
-        // Checked before they are made: the matrices' copy, and per frequency of each run the
-        // wheel's powers and contact displacements per harmonic and the bands' densities.
-        const double matrices = solve::container_bytes(wf);
-        const double runs = static_cast<double>(in.rot.freq_hz.size() + (in.rest ? in.rest->freq_hz.size() : 0));
-        double harmonics_in_file = 0;  // its K_<h>
-        for (const auto& v : wf.variables())
-            if (v.name.size() > 2 && v.name.compare(0, 2, "K_") == 0 &&
-                v.name.find_first_not_of("0123456789", 2) == std::string::npos)
-                ++harmonics_in_file;
-        ctx.memory_budget().require({{"the wheel's matrices", matrices},
-                                     {"per-frequency wheel powers and bands", runs * (harmonics_in_file + 1) * 200.0}},
+        // Checked before they are made (noise::rollnoise_memory).
+        ctx.memory_budget().require(noise::rollnoise_memory(wf, in),
                                     "use a coarser mesh (profile2mesh --size) or fewer frequencies (frf --ppd)");
         const models::AxiMatrices m = models::get_axi_matrices(wf);
         for (const auto& [h, blocks] : m.harmonic) ws.harmonics.push_back(h);
         const double f_top = in.rot.freq_hz(in.rot.freq_hz.size() - 1);
-        ws.basis_fmax_hz = basis_fmax ? *basis_fmax : std::max(2.0 * f_top, f_top + 2000.0);
+        ws.basis_fmax_hz = basis_fmax ? *basis_fmax : response::default_basis_fmax_hz(f_top);
         ws.Omega = in.wheel_speed_kmh * units::kmh_to_ms / m.mesh.R0;
         const Eigen::VectorXd bands = noise::noise_bands(in.band_hz, t.decay);
         if (bands.size() == 0)
@@ -193,105 +143,29 @@ int main(int argc, char** argv) {
             bem.emplace(m.mesh, wheel, f0, f1, bs);
         }
         const noise::WheelBem* bp = bem ? &*bem : nullptr;
-        Run rot = run_one(in.rot, wheel, track, in, t, bands, g, "the rotating wheel's grid", bp);
-        std::optional<Run> rest;
+        noise::RollNoiseRun rot =
+            noise::rollnoise_run(in.rot, wheel, track, in, t, bands, g, "the rotating wheel's grid", bp);
+        std::optional<noise::RollNoiseRun> rest;
         if (in.rest) {
             if (!basis_fmax) {
                 const double top = in.rest->freq_hz(in.rest->freq_hz.size() - 1);
-                if (std::abs(std::max(2.0 * top, top + 2000.0) - ws.basis_fmax_hz) > 1e-9 * ws.basis_fmax_hz)
+                if (std::abs(response::default_basis_fmax_hz(top) - ws.basis_fmax_hz) > 1e-9 * ws.basis_fmax_hz)
                     throw DataError(ctx.input_name() + ": the static frf's band ends at " + fmt("%g", top) +
                                     " Hz, the rotating one's at " + fmt("%g", f_top) +
                                     " Hz: give --basis-fmax (frf's basis follows the band)");
             }
-            rest = run_one(*in.rest, wheel.at_rest(), track, in, t, bands, g, "the wheel at rest's grid", bp);
+            rest = noise::rollnoise_run(*in.rest, wheel.at_rest(), track, in, t, bands, g, "the wheel at rest's grid", bp);
         }
         const double dt = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
         // The same wheel and track as the interaction's, or the powers belong to another system.
-        const double tol = 1e-6;
-        for (const Run* r : {&rot, rest ? &*rest : nullptr}) {
-            if (!r) continue;
-            if (!(r->wheel_check < tol))
-                throw DataError(a.str("wheel") +
-                                ": the wheel's receptance at the contact differs from the interaction's by " +
-                                fmt("%.3g", r->wheel_check) +
-                                " (relative); give the axi-matrices, --damping/--loss and --basis-fmax of its frf");
-            if (!(r->rail_check < tol))
-                throw DataError(a.str("track") + ": the rail's receptance differs from the interaction's by " +
-                                fmt("%.3g", r->rail_check) + " (relative): give the track container the interaction used");
-        }
+        noise::check_against_interaction(rot, a.str("wheel"), a.str("track"));
+        if (rest) noise::check_against_interaction(*rest, a.str("wheel"), a.str("track"));
         ctx.detail("wheel check " + fmt("%.2e", rot.wheel_check) + ", rail check " + fmt("%.2e", rot.rail_check) + "; " +
                    std::to_string(in.rot.freq_hz.size()) + " frequencies, " + std::to_string(bands.size()) + " bands, " +
                    std::to_string(ws.harmonics.size()) + " harmonics in " + fmt("%.3f", dt) + " s");
 
-        const Eigen::Index M = bands.size();
-        auto levels = [&](const Run& r, Eigen::MatrixXd& LW, Eigen::MatrixXd& Lp, Eigen::VectorXd& LWt,
-                          Eigen::VectorXd& Lpt) {
-            LW.resize(M, noise::kComponents), Lp.resize(M, noise::kComponents), LWt.resize(M), Lpt.resize(M);
-            for (Eigen::Index k = 0; k < M; ++k) {
-                for (int c = 0; c < noise::kComponents; ++c)
-                    LW(k, c) = noise::power_level(r.b.W(k, c)), Lp(k, c) = noise::pressure_level(r.b.p2(k, c));
-                LWt(k) = noise::power_level(r.b.W.row(k).sum()), Lpt(k) = noise::pressure_level(r.b.p2.row(k).sum());
-            }
-        };
-        auto totals = [&](const Eigen::MatrixXd& L, const Eigen::VectorXd& Lt) {
-            Eigen::MatrixXd A(1, noise::kComponents + 1);
-            for (int c = 0; c < noise::kComponents; ++c) A(0, c) = noise::a_weighted_total(bands, L.col(c));
-            A(0, noise::kComponents) = noise::a_weighted_total(bands, Lt);
-            return A;
-        };
-        Eigen::MatrixXd LW, Lp, LWs, Lps;
-        Eigen::VectorXd LWt, Lpt, LWts, Lpts;
-        levels(rot, LW, Lp, LWt, Lpt);
-        if (rest) levels(*rest, LWs, Lps, LWts, Lpts);
-
-        if (a.flag("totals")) {
-            std::ostringstream o;
-            o << "speed_kmh";
-            for (const char* c : noise::kComponentNames) o << "\tLWA_" << c;
-            o << "\tLWA_total";
-            for (const char* c : noise::kComponentNames) o << "\tLpA_" << c;
-            o << "\tLpA_total";
-            if (rest) o << "\tLWA_wheel_static\tLWA_total_static\tLpA_total_static";
-            o << '\n';
-            const Eigen::MatrixXd aw = totals(LW, LWt), ap = totals(Lp, Lpt);
-            o << fmt("%g", in.speed_kmh);
-            for (Eigen::Index c = 0; c < aw.cols(); ++c) o << '\t' << level_text(aw(0, c));
-            for (Eigen::Index c = 0; c < ap.cols(); ++c) o << '\t' << level_text(ap(0, c));
-            if (rest) {
-                const Eigen::MatrixXd aws = totals(LWs, LWts), aps = totals(Lps, Lpts);
-                Eigen::VectorXd wheel_s(M);
-                for (Eigen::Index k = 0; k < M; ++k) wheel_s(k) = noise::power_level(rest->b.W(k, 0) + rest->b.W(k, 1));
-                o << '\t' << level_text(noise::a_weighted_total(bands, wheel_s)) << '\t'
-                  << level_text(aws(0, noise::kComponents)) << '\t' << level_text(aps(0, noise::kComponents));
-            }
-            o << '\n';
-            ctx.write_text(o.str());
-            return;
-        }
-        if (a.flag("tsv")) {
-            std::ostringstream o;
-            o << "band_hz\tA_db";
-            for (const char* c : noise::kComponentNames) o << "\tLW_" << c;
-            o << "\tLW_total\tLW_input";
-            for (const char* c : noise::kComponentNames) o << "\tLp_" << c;
-            o << "\tLp_total\tdecay_v_db_per_m\tdecay_l_db_per_m";
-            if (rest) o << "\tLW_wheel_static\tLW_total_static\tLp_total_static";
-            o << '\n';
-            for (Eigen::Index k = 0; k < M; ++k) {
-                o << fmt("%.6g", bands(k)) << '\t' << fmt("%.3f", noise::a_weighting_db(bands(k)));
-                for (int c = 0; c < noise::kComponents; ++c) o << '\t' << level_text(LW(k, c));
-                o << '\t' << level_text(LWt(k)) << '\t' << level_text(noise::power_level(rot.b.input(k)));
-                for (int c = 0; c < noise::kComponents; ++c) o << '\t' << level_text(Lp(k, c));
-                o << '\t' << level_text(Lpt(k)) << '\t' << fmt("%.4g", rot.b.decay_db_per_m(k, 0)) << '\t'
-                  << fmt("%.4g", rot.b.decay_db_per_m(k, 1));
-                if (rest)
-                    o << '\t' << level_text(noise::power_level(rest->b.W(k, 0) + rest->b.W(k, 1))) << '\t'
-                      << level_text(LWts(k)) << '\t' << level_text(Lpts(k));
-                o << '\n';
-            }
-            ctx.write_text(o.str());
-            return;
-        }
+        if (a.flag("totals")) return ctx.write_text(noise::totals_table(in.speed_kmh, bands, rot, rest ? &*rest : nullptr));
+        if (a.flag("tsv")) return ctx.write_text(noise::band_table(bands, rot, rest ? &*rest : nullptr));
         io::MatFile out =
             io::make_container("rollnoise", "SI: Hz, W, Pa; levels dB re 1e-12 W, re 20 uPa", ctx.provenance(), &inf);
         out.set("components", std::string("wheel_axial wheel_radial rail_vertical rail_lateral sleeper"));
@@ -302,25 +176,8 @@ int main(int argc, char** argv) {
         Eigen::MatrixXd hs(static_cast<Eigen::Index>(ws.harmonics.size()), 1);
         for (size_t i = 0; i < ws.harmonics.size(); ++i) hs(static_cast<Eigen::Index>(i), 0) = ws.harmonics[i];
         out.set("harmonics", hs);
-        auto put = [&](const Run& r, const Eigen::MatrixXd& L, const Eigen::MatrixXd& P, const Eigen::VectorXd& Lt,
-                       const Eigen::VectorXd& Pt, const std::string& sfx) {
-            out.set("W" + sfx, r.b.W);
-            out.set("L_W" + sfx, L);
-            out.set("L_W_total" + sfx, Eigen::MatrixXd(Lt));
-            out.set("W_wheel_harmonic" + sfx, r.b.W_harmonic);
-            out.set("input_power" + sfx, Eigen::MatrixXd(r.b.input));
-            out.set("wheel_surface_velocity" + sfx, Eigen::MatrixXd(r.b.wheel_surface / wheel.surface().area));
-            if (wheel.wheelset()) out.set("W_wheels" + sfx, r.b.W_wheels);
-            out.set("p2" + sfx, r.b.p2);
-            out.set("L_p" + sfx, P);
-            out.set("L_p_total" + sfx, Eigen::MatrixXd(Pt));
-            out.set("LWA" + sfx, totals(L, Lt));
-            out.set("LpA" + sfx, totals(P, Pt));
-            out.set("wheel_check" + sfx, io::scalar_value(r.wheel_check));
-            out.set("rail_check" + sfx, io::scalar_value(r.rail_check));
-        };
-        put(rot, LW, Lp, LWt, Lpt, "");
-        if (rest) put(*rest, LWs, Lps, LWts, Lpts, "_static");
+        noise::put_run(out, rot, bands, wheel, "");
+        if (rest) noise::put_run(out, *rest, bands, wheel, "_static");
         out.set("totals_columns", std::string("wheel_axial wheel_radial rail_vertical rail_lateral sleeper total"));
         out.set("decay_db_per_m", Eigen::MatrixXd(rot.b.decay_db_per_m));
         out.set("sigma_track", rot.b.sigma);
