@@ -1,58 +1,12 @@
 // mactrack: follows the branches of a Campbell diagram by MAC, reports close approaches.
-#include "analysis/tracking_modal.hpp"
-#include "analysis/tracking_axi.hpp"
+#include "analysis/tracking.hpp"
 #include "cli/tool.hpp"
-#include "solve/memory_estimates.hpp"
 #include "core/errors.hpp"
 #include "io/container.hpp"
-#include "models/matrices_modal.hpp"
-
-#include <chrono>
-#include <cstdio>
 
 using namespace ew;
-
-namespace {
-
-void track_modal_file(cli::Context& ctx, io::MatFile& in, const analysis::CampbellResult& r) {
-    const auto& a = ctx.args();
-    analysis::ModalTrackingOptions o;
-    o.mac_min = a.real("mac-min", 0.0, 1.0);
-    o.mac_sure = a.real("mac-sure", 0.0, 1.0);
-    o.gap_rel = a.real("gap", 0.0, 1.0);
-    o.min_step_kmh = a.real("min-step", 1e-9, 1e3);
-    if (o.mac_sure < o.mac_min) throw UsageError("--mac-sure must not be below --mac-min");
-    o.fmax_hz = r.fmax_hz;
-    o.coupling_tol = in.scalar("coupling_tol");
-    o.threads = ctx.threads();
-    const models::ModalMatrices m = models::get_modal_matrices(in);
-    const auto t0 = std::chrono::steady_clock::now();
-    const analysis::ModalTracking t = analysis::track_modal(m, r, o);
-    const double dt = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-    int resolved = 0;
-    for (const auto& e : t.events) resolved += e.resolved ? 1 : 0;
-    char msg[256];
-    std::snprintf(msg, sizeof msg,
-                  "%zu tracks, %zu events (%d resolved to %.3g km/h), %d sample steps refined, %d speeds solved, %d "
-                  "pairings unsure at the smallest step, %.3f s",
-                  t.tracks.size(), t.events.size(), resolved, o.min_step_kmh, t.refined_steps, t.solves, t.unsure_steps, dt);
-    ctx.detail(msg);
-    if (t.unsure_steps > 0)
-        ctx.warn(std::to_string(t.unsure_steps) + " pairings stayed below --mac-sure at intervals of --min-step");
-    if (a.flag("tsv")) {
-        ctx.write_text(analysis::modal_tracks_tsv(t));
-    } else if (a.flag("events")) {
-        ctx.write_text(analysis::modal_events_tsv(t));
-    } else {
-        io::MatFile out = io::make_container("tracks", "SI: Hz, km/h", ctx.provenance(), &in);
-        for (const auto& v : in.variables())
-            if (!out.has(v.name)) out.set(v.name, v.value);
-        analysis::put_modal_tracking(out, t, r);
-        ctx.write_container(out);
-    }
-}
-
-}  // namespace
+using models::bit;
+using models::Model;
 
 int main(int argc, char** argv) {
     cli::Spec spec;
@@ -81,10 +35,11 @@ int main(int argc, char** argv) {
     spec.options = {
         {"tsv", 0, "", "print the tracks as a table", ""},
         {"events", 0, "", "print the close approaches as a table", ""},
-        {"mac-min", 0, "X", "lowest MAC that continues a track", "0.5"},
-        {"mac-sure", 0, "X", "modal: a pairing below this is refined", "0.9"},
-        {"gap", 0, "X", "relative frequency gap that counts as a close approach", "0.02"},
-        {"min-step", 0, "KMH", "modal: smallest speed interval of the refinements [km/h]", "1e-5"},
+        {"mac-min", 0, "X", "lowest MAC that continues a track", "0.5", cli::Range{0.0, 1.0}},
+        {"mac-sure", 0, "X", "a pairing below this is refined", "0.9", cli::Range{0.0, 1.0}, bit(Model::Modal)},
+        {"gap", 0, "X", "relative frequency gap that counts as a close approach", "0.02", cli::Range{0.0, 1.0}},
+        {"min-step", 0, "KMH", "smallest speed interval of the refinements [km/h]", "1e-5", cli::Range{1e-9, 1e3},
+         bit(Model::Modal)},
     };
     spec.examples = {
         {"profile2mesh | assemble --harmonics 0:5 | campbell --speed 0:300:25 | mactrack --tsv", "tracked branches"},
@@ -99,43 +54,23 @@ int main(int argc, char** argv) {
         const auto& a = ctx.args();
         if (a.flag("tsv") && a.flag("events")) throw UsageError("give --tsv or --events, not both");
         if (!a.flag("tsv") && !a.flag("events")) ctx.check_container_output();
-        io::MatFile in = ctx.read_container();
+        analysis::TrackingOptions o;
+        o.mac_min = a.real("mac-min");
+        o.gap_rel = a.real("gap");
+        o.mac_sure = a.real("mac-sure");
+        o.min_step_kmh = a.real("min-step");
+        o.threads = ctx.threads();
+        const io::MatFile in = ctx.read_container();
         io::expect_kind(in, "campbell", ctx.input_name());
-        const std::string model = in.text("model");
-        if (model == "fe3d")
-            throw DataError(ctx.input_name() +
-                            ": a Campbell diagram of the fe3d model; track Model 2 instead (assemble --model modal "
-                            "--basis MODES, then campbell on it): it is the same model reduced, and mactrack solves it "
-                            "again between speeds");
-        {
-            // The roots and shapes are copied out of the container read (get_campbell), and
-            // the tracks container copies them again.
-            const double read = solve::container_bytes(in);
-            ctx.memory_budget().require(
-                {{"container read", read}, {"its roots and shapes", read}, {"the tracks written", read}},
-                "track a Campbell file of fewer speeds or made with --no-vectors on Model 2");
-        }
-        analysis::CampbellResult r = analysis::get_campbell(in);
-        if (model == "modal") return track_modal_file(ctx, in, r);
-        for (const char* o : {"mac-sure", "min-step"})
-            if (a.given(o)) throw UsageError(std::string("--") + o + " applies to Model 2 (modal) Campbell files only");
-        double mac_min = a.real("mac-min", 0.0, 1.0);
-        double gap = a.real("gap", 0.0, 1.0);
-        if (!in.has("X"))
-            throw DataError(ctx.input_name() + ": the campbell file has no mode shapes (made with --no-vectors)");
-        const io::SparseReal& M = in.sparse("M");
-        analysis::Tracking t = analysis::track_campbell(r, M, mac_min, gap);
-        ctx.detail(std::to_string(t.tracks.size()) + " tracks, " + std::to_string(t.events.size()) + " close approaches");
-        if (a.flag("tsv")) {
-            ctx.write_text(analysis::tracks_tsv(t, r));
-        } else if (a.flag("events")) {
-            ctx.write_text(analysis::events_tsv(t, r));
-        } else {
-            io::MatFile out = io::make_container("tracks", "SI: Hz, km/h", ctx.provenance(), &in);
-            for (const auto& v : in.variables())
-                if (!out.has(v.name)) out.set(v.name, v.value);
-            analysis::put_tracking(out, t, r);
-            ctx.write_container(out);
-        }
+        a.check_model(analysis::campbell_model(in, ctx.input_name()));
+        ctx.memory_budget().require(analysis::tracking_memory(in),
+                                    "track a Campbell file of fewer speeds or made with --no-vectors on Model 2");
+        const analysis::TrackingResult t = analysis::track_branches(in, o, ctx.input_name());
+        ctx.detail(analysis::tracking_summary(t));
+        if (const int unsure = analysis::unsure_pairings(t); unsure > 0)
+            ctx.warn(std::to_string(unsure) + " pairings stayed below --mac-sure at intervals of --min-step");
+        if (a.flag("tsv")) ctx.write_text(analysis::tracks_tsv(t));
+        else if (a.flag("events")) ctx.write_text(analysis::events_tsv(t));
+        else ctx.write_container(analysis::tracks_container(in, t, ctx.provenance()));
     });
 }
