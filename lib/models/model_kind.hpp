@@ -3,6 +3,7 @@
 // "modal" (the 3-D model reduced on its modes). Header-only, so that the option parser
 // (cli/) names the models without linking them.
 #pragma once
+#include <optional>
 #include <string>
 
 namespace ew::models {
@@ -13,6 +14,12 @@ inline constexpr Model kModels[] = {Model::Axi, Model::Fe3d, Model::Modal};
 
 // The CLI's name: axi, fe3d, modal.
 inline const char* to_string(Model m) { return m == Model::Axi ? "axi" : m == Model::Fe3d ? "fe3d" : "modal"; }
+// The model of a CLI name (a container's `model`); nullopt for another string.
+inline std::optional<Model> from_string(const std::string& s) {
+    for (Model m : kModels)
+        if (s == to_string(m)) return m;
+    return std::nullopt;
+}
 // The container kind of its matrices.
 inline const char* matrices_kind(Model m) {
     return m == Model::Axi ? "axi-matrices" : m == Model::Fe3d ? "fe3d-matrices" : "modal-matrices";

@@ -94,7 +94,7 @@ run_ok "frf on Model 1 at speed" -- frf --speed 300 --damping none --freq 700,90
 paste m2r.tsv m1s.tsv > m21s.tsv
 awk_check "Model 2 + residual vs Model 1 between resonances at 300 km/h (rr, zz)" m21s.tsv 'NR == 1 { next }
     { for (j = 0; j < 9; j += 8) { a = 2 + 4 * j; b = a + 37; if ($a - $b > 0.01 * $b || $b - $a > 0.01 * $b) print $1 " Hz term " j ": " $a " vs " $b } }'
-expect_exit 2 "--residual applies to modal matrices" -- frf --residual f3.mat -i axi.mat
+expect_exit 2 "--residual does not apply to Model 3 \(axi-matrices\)" -- frf --residual f3.mat -i axi.mat
 expect_exit 3 "not the matrices of this basis" -- frf --residual <(assemble --model fe3d -i <(extrude3d --sectors 12 -i sec.mat 2> /dev/null) 2> /dev/null) --freq 500 -i mm.mat
 
 # Bad input.

@@ -79,7 +79,7 @@ expect_exit 2 "^mactrack: error: --mac-sure" -- mactrack --mac-sure 0.3 --mac-mi
 expect_exit 2 "^mactrack: error: --min-step" -- mactrack --min-step 0 -i c.mat
 make_wheel
 campbell --fmax 2000 --speed 0:100:50 -i axi.mat -o ca.mat 2> /dev/null
-expect_exit 2 "^mactrack: error: --min-step applies to Model 2" -- mactrack --min-step 1e-4 -i ca.mat -o x.mat
+expect_exit 2 "^mactrack: error: --min-step does not apply to Model 3 \(axi-matrices\)" -- mactrack --min-step 1e-4 -i ca.mat -o x.mat
 no_file x.mat
 campbell --fmax 1500 --speed 100 --no-sturm -i f.mat -o c3.mat 2> /dev/null || fail "campbell fe3d"
 expect_exit 3 "^mactrack: error: .*fe3d model; track Model 2 instead" -- mactrack -i c3.mat -o x.mat

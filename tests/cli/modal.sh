@@ -81,11 +81,11 @@ expect_exit 2 "$E--basis-modes: mode $pair_first .*degenerate pair; add mode $pa
 no_file out.mat
 expect_exit 2 "$E--basis-modes: mode 9999 is not in the basis" -- assemble --model modal --basis m8.mat --basis-modes 1,9999 -i f3.mat -o out.mat
 no_file out.mat
-expect_exit 2 "$E--basis applies to --model modal only" -- assemble --model fe3d --basis m8.mat -i f3.mat -o out.mat
+expect_exit 2 "$E--basis does not apply to Model 1 \(fe3d-matrices\)" -- assemble --model fe3d --basis m8.mat -i f3.mat -o out.mat
 no_file out.mat
 expect_exit 2 "${E}give --basis-fmax or --basis-modes, not both" -- assemble --model modal --basis m8.mat --basis-fmax 3000 --basis-modes 1:6 -i f3.mat -o out.mat
 no_file out.mat
-expect_exit 2 "$E--stiffening does not apply to --model modal" -- assemble --model modal --basis m8.mat --stiffening paper -i f3.mat -o out.mat
+expect_exit 2 "$E--stiffening does not apply to Model 2 \(modal-matrices\)" -- assemble --model modal --basis m8.mat --stiffening paper -i f3.mat -o out.mat
 no_file out.mat
 expect_exit 2 "$E--basis-fmax" -- assemble --model modal --basis m8.mat --basis-fmax -5 -i f3.mat -o out.mat
 no_file out.mat

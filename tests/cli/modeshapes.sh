@@ -207,7 +207,7 @@ expect_exit 2 "^modeshapes: error: --modes: mode 999 is out of range \(the file 
 no_file out.vtu
 expect_exit 2 "^modeshapes: error: a .tsv surface holds one shape; 2 selected" -- modeshapes --modes 1,2 -i m.mat -o out.tsv
 no_file out.tsv
-expect_exit 2 "^modeshapes: error: --sectors applies to Model 3" -- modeshapes --sectors 12 -i m.mat -o out.vtu
+expect_exit 2 "^modeshapes: error: --sectors does not apply to Model [12] " -- modeshapes --sectors 12 -i m.mat -o out.vtu
 expect_exit 2 "^modeshapes: error: --scale: 0 is out of range \(0, 1000\]" -- modeshapes --scale 0 -i m.mat -o out.vtu
 expect_exit 3 "^modeshapes: error: the campbell file has no mode shapes" -- modeshapes -i nov.mat -o out.gltf
 no_file out.gltf

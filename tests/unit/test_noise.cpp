@@ -18,6 +18,7 @@
 #include "noise/track_radiation.hpp"
 #include "noise/wheel_radiation.hpp"
 #include "response/frf.hpp"
+#include "response/frf_axi_harmonic.hpp"
 
 #include <gtest/gtest.h>
 
@@ -212,7 +213,7 @@ TEST(WheelRadiation, FixedFrameFieldAtTheContactIsFrfsReceptance) {
         noise::WheelRadiationSpec ws;
         ws.Omega = Omega;
         ws.damping = fs.damping;
-        ws.basis_fmax_hz = std::max(2 * f.back(), f.back() + 2000);
+        ws.basis_fmax_hz = response::default_basis_fmax_hz(f.back());  // frf's basis (fs.basis_fmax_hz 0)
         ws.harmonics = {0, 1, 2, 3, 4, 5};
         const noise::WheelRadiator w(wheel(), ws);
         const Eigen::VectorXd fv = Eigen::Map<const Eigen::VectorXd>(f.data(), static_cast<Eigen::Index>(f.size()));
@@ -254,4 +255,33 @@ TEST(WheelRadiation, RigidAxialTranslationMovesBothFacesAlike) {
         // The power: the faces' axial efficiency for h = 0, nc of the rigid mode.
         EXPECT_GT(r.axial(k, 0), 0.0);
     }
+}
+
+TEST(BandLevels, TotalsAreTheComponentsPowersAddedAndAWeightingIsEnergetic) {
+    // Levels of powers, their sum per band, and A-weighted totals: the total's A-weighted level
+    // is the energetic sum of the components' (the powers add, band by band and over bands).
+    const Eigen::VectorXd bands = (Eigen::VectorXd(3) << 250.0, 1000.0, 4000.0).finished();
+    noise::BandNoise b;
+    b.W.resize(3, noise::kComponents);
+    b.p2.resize(3, noise::kComponents);
+    for (Eigen::Index k = 0; k < 3; ++k)
+        for (int c = 0; c < noise::kComponents; ++c)
+            b.W(k, c) = 1e-6 * (1 + c) * (1 + 2 * k), b.p2(k, c) = 4e-8 * (5 - c) * (1 + k);
+    b.W(1, 3) = 0;  // no power: -inf, left out of the sums
+    const noise::BandLevels L = noise::band_levels(b);
+    EXPECT_NEAR(L.LW(0, 0), 60.0, 1e-12);  // 1e-6 W re 1e-12 W
+    EXPECT_TRUE(std::isinf(L.LW(1, 3)) && L.LW(1, 3) < 0);
+    for (Eigen::Index k = 0; k < 3; ++k) {
+        EXPECT_NEAR(L.LW_total(k), 10 * std::log10(b.W.row(k).sum() / 1e-12), 1e-12);
+        EXPECT_NEAR(L.Lp_total(k), 10 * std::log10(b.p2.row(k).sum() / 4e-10), 1e-12);
+    }
+    const Eigen::MatrixXd A = noise::a_weighted_totals(bands, L.LW, L.LW_total);
+    ASSERT_EQ(A.cols(), noise::kComponents + 1);
+    double sum = 0;
+    for (int c = 0; c < noise::kComponents; ++c) sum += std::pow(10.0, A(0, c) / 10);
+    EXPECT_NEAR(A(0, noise::kComponents), 10 * std::log10(sum), 1e-10);
+    // One component alone: its bands' levels A-weighted and added.
+    double s0 = 0;
+    for (Eigen::Index k = 0; k < 3; ++k) s0 += std::pow(10.0, (L.LW(k, 0) + noise::a_weighting_db(bands(k))) / 10);
+    EXPECT_NEAR(A(0, 0), 10 * std::log10(s0), 1e-10);
 }

@@ -77,24 +77,29 @@ int main(int argc, char** argv) {
         "  Eulerian model of the same mesh freezes the lobes in space while the material flows\n"
         "  through them, a stationary asymmetry (--asymmetry stationary: every Eulerian use).\n"
         "  docs/rotating-frame.md.";
+    using ew::models::bit;
+    using ew::models::Model;
+    constexpr unsigned not_modal = bit(Model::Axi) | bit(Model::Fe3d);  // Model 2 reduces the fe3d matrices as they are
     spec.options = {
         {"model", 0, "axi",
          "model: axi (axisymmetric harmonics, section-mesh input), fe3d (3-D solid, solid-mesh input from extrude3d) or "
          "modal (fe3d matrices input, reduced on --basis)",
          "axi"},
-        {"basis", 0, "FILE", "modal: the modes container (of the fe3d input) to reduce on", ""},
-        {"basis-fmax", 0, "HZ", "modal: the basis modes below HZ", "all modes of --basis"},
-        {"basis-modes", 0, "LIST", "modal: the basis modes by number, e.g. 1:6,7,8,12", ""},
-        {"harmonics", 0, "A:B|LIST", "harmonics h to build: a range A:B or a list 0,2,5 (0..200)", "0:10"},
+        {"basis", 0, "FILE", "the modes container (of the fe3d input) to reduce on", "", {}, bit(Model::Modal)},
+        {"basis-fmax", 0, "HZ", "the basis modes below HZ", "all modes of --basis", ew::cli::Range{1e-3, 1e7},
+         bit(Model::Modal)},
+        {"basis-modes", 0, "LIST", "the basis modes by number, e.g. 1:6,7,8,12", "", {}, bit(Model::Modal)},
+        {"harmonics", 0, "A:B|LIST", "harmonics h to build: a range A:B or a list 0,2,5 (0..200)", "0:10", std::nullopt,
+         bit(Model::Axi)},
         {"asymmetry", 0, "rotating|stationary",
-         "fe3d of a perturbed mesh: its imperfection turns with the wheel "
+         "a perturbed mesh: its imperfection turns with the wheel "
          "(the rotating frame) or stands still (the frozen-geometry Eulerian model)",
-         ""},
-        {"stiffening", 0, "NAME", "Omega^2 stiffening: prestress, paper or none", "prestress"},
-        {"kinematics", 0, "NAME", "theta-derivative: exact or paper", "exact"},
-        {"E", 0, "PA", "Young's modulus [Pa]", "210e9"},
-        {"nu", 0, "X", "Poisson's ratio, -1 < nu < 0.5", "0.3"},
-        {"rho", 0, "KG_M3", "density [kg/m^3]", "7850"},
+         "", std::nullopt, bit(Model::Fe3d)},
+        {"stiffening", 0, "NAME", "Omega^2 stiffening: prestress, paper or none", "prestress", {}, not_modal},
+        {"kinematics", 0, "NAME", "theta-derivative: exact or paper", "exact", {}, not_modal},
+        {"E", 0, "PA", "Young's modulus [Pa]", "210e9", {}, not_modal},
+        {"nu", 0, "X", "Poisson's ratio, -1 < nu < 0.5", "0.3", {}, not_modal},
+        {"rho", 0, "KG_M3", "density [kg/m^3]", "7850", {}, not_modal},
     };
     spec.examples = {
         {"profile2mesh | assemble > wheel.axi.mat", "the built-in wheel, harmonics 0..10, prestress, exact"},
@@ -117,23 +122,13 @@ int main(int argc, char** argv) {
         ctx.check_container_output();
         if (model == "fe3d" && a.given("kinematics") && a.str("kinematics") == "paper")
             throw ew::UsageError("--kinematics paper does not apply to --model fe3d (Cartesian components are exact)");
-        if (model == "fe3d" && a.given("harmonics"))
-            throw ew::UsageError("--harmonics does not apply to --model fe3d (it has no Fourier harmonics)");
-        if (model != "fe3d" && a.given("asymmetry"))
-            throw ew::UsageError("--asymmetry applies to --model fe3d only (of a perturbed mesh)");
-        if (model != "modal")
-            for (const char* o : {"basis", "basis-fmax", "basis-modes"})
-                if (a.given(o)) throw ew::UsageError(std::string("--") + o + " applies to --model modal only");
+        a.check_model(*ew::models::from_string(model));  // the model built (--model), not the input's
         if (model == "modal") {
-            for (const char* o : {"harmonics", "stiffening", "kinematics", "E", "nu", "rho"})
-                if (a.given(o))
-                    throw ew::UsageError(std::string("--") + o +
-                                         " does not apply to --model modal (it reduces the fe3d matrices as they are)");
             if (!a.given("basis"))
                 throw ew::UsageError("--model modal needs --basis FILE (a modes container of the fe3d matrices)");
             if (a.given("basis-fmax") && a.given("basis-modes"))
                 throw ew::UsageError("give --basis-fmax or --basis-modes, not both");
-            const double bfmax = a.given("basis-fmax") ? a.real("basis-fmax", 1e-3, 1e7) : 0.0;
+            const double bfmax = a.given("basis-fmax") ? a.real("basis-fmax") : 0.0;
             std::vector<int> listed;
             if (a.given("basis-modes")) listed = ew::cli::parse_int_list(a.str("basis-modes"), "basis-modes", 1, 100000000);
             const auto t0 = Clock::now();

@@ -125,10 +125,11 @@ int main(int argc, char** argv) {
         "  result (the prestress takes the general, non-cyclic path).\n"
         "  -v prints the sizes and the time taken.";
     spec.options = {
-        {"sectors", 0, "N", "number of sectors around the axis (>= 3)", "132"},
+        {"sectors", 0, "N", "number of sectors around the axis (>= 3)", "132", ew::cli::Range{3, 100000}},
         {"export", 0, "FILE[,FILE]", "also write the mesh to FILE, format by extension (see above)", ""},
         {"perturb", 0, "KIND:K:A", "k-lobed imperfection: rim-radius (A in m) or web-thickness (A relative)", ""},
-        {"inp-modes", 0, "N", "eigenvalues the .inp's *FREQUENCY step requests, rigid modes included (1..10000)", "30"},
+        {"inp-modes", 0, "N", "eigenvalues the .inp's *FREQUENCY step requests, rigid modes included (1..10000)", "30",
+         ew::cli::Range{1, 10000}},
     };
     spec.examples = {
         {"profile2mesh | extrude3d > wheel.solid.mat", "the paper's 3-D wheel: 45,540 nodes, 38,808 H8 elements"},
@@ -145,12 +146,12 @@ int main(int argc, char** argv) {
     spec.reads_input = true;
     return ew::cli::run(argc, argv, spec, [](ew::cli::Context& ctx) {
         const auto& a = ctx.args();
-        const int sectors = static_cast<int>(a.integer("sectors", 3, 100000));
+        const int sectors = static_cast<int>(a.integer("sectors"));
         std::vector<std::string> exports;
         if (a.given("export")) exports = split_exports(a.str("export"));
         for (const auto& p : exports) check_extension(p);
         ew::io::InpOptions inp;
-        inp.frequencies = static_cast<int>(a.integer("inp-modes", 1, 10000));
+        inp.frequencies = static_cast<int>(a.integer("inp-modes"));
         const bool has_inp = std::any_of(exports.begin(), exports.end(),
                                          [](const std::string& p) { return ew::io::lower_extension(p) == ".inp"; });
         if (a.given("inp-modes") && !has_inp) throw ew::UsageError("--inp-modes: no .inp file in --export");

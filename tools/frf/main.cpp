@@ -7,6 +7,7 @@
 #include "core/units.hpp"
 #include "io/container.hpp"
 #include "mesh/section_mesh.hpp"
+#include "models/model.hpp"
 #include "response/frf.hpp"
 #include "solve/memory_estimates.hpp"
 
@@ -15,6 +16,8 @@
 #include <sstream>
 
 using namespace ew;
+using models::bit;
+using models::Model;
 
 namespace {
 // Peak memory of Eigen's UmfPackLU per nonzero of the Cholesky factor of K, measured
@@ -69,11 +72,12 @@ int main(int argc, char** argv) {
         "  Output: an 'frf' container (freq_hz, H_re, H_im N x 9, the resonances, points, damping), or\n"
         "  --tsv: freq_hz then per term <term>_mag <term>_phase_deg <term>_re <term>_im.";
     spec.options = {
-        {"speed", 0, "KMH", "vehicle speed (>= 0)", "0"},
-        {"radius", 0, "M", "rolling radius for km/h -> rad/s [m]", "R0 of the mesh"},
+        {"speed", 0, "KMH", "vehicle speed (>= 0)", "0", cli::Range{0.0, 2000.0}},
+        {"radius", 0, "M", "rolling radius for km/h -> rad/s [m]", "R0 of the mesh", cli::Range{1e-3, 100.0}},
         {"f", 0, "A:B", "frequency band [Hz]", "10:5000"},
-        {"ppd", 0, "N", "points per decade of the logarithmic grid", "200"},
-        {"per-bandwidth", 0, "N", "points per half-power bandwidth near a resonance (0: no refinement)", "4"},
+        {"ppd", 0, "N", "points per decade of the logarithmic grid", "200", cli::Range{1, 100000}},
+        {"per-bandwidth", 0, "N", "points per half-power bandwidth near a resonance (0: no refinement)", "4",
+         cli::Range{0, 1000}},
         {"freq", 0, "LIST", "exactly these frequencies [Hz]: 100,250 or 100:5000:10 (instead of the grid)", ""},
         {"point", 0, "z,r,theta",
          "response point fixed in space [m, m, deg], or contact | contact2 (a wheelset's second wheel)",
@@ -86,11 +90,11 @@ int main(int argc, char** argv) {
         {"loss", 0, "TABLE", "modal loss factors: [family:]hN[+|-M]=ETA,... over the defaults", ""},
         {"quantity", 0, "Q", "receptance | mobility | accelerance", "receptance"},
         {"method", 0, "M", "reduced | direct (Model 3; Model 1 is always direct)", "reduced"},
-        {"basis-fmax", 0, "HZ", "Model 3 reduced: non-rotating modes below HZ per harmonic",
-         "2 x the band's top (>= +2 kHz)"},
-        {"harmonics", 0, "LIST", "Model 3: the harmonics summed (each as +-h)", "all in the file"},
-        {"residual", 0, "FE3D",
-         "Model 2: the fe3d matrices of its basis, to add the static flexibility of the modes above it", ""},
+        {"basis-fmax", 0, "HZ", "reduced: non-rotating modes below HZ per harmonic", "2 x the band's top (>= +2 kHz)",
+         cli::Range{1.0, 1e7}, bit(Model::Axi)},
+        {"harmonics", 0, "LIST", "the harmonics summed (each as +-h)", "all in the file", {}, bit(Model::Axi)},
+        {"residual", 0, "FE3D", "the fe3d matrices of its basis, to add the static flexibility of the modes above it", "",
+         std::nullopt, bit(Model::Modal)},
         {"tsv", 0, "", "print the table instead of the container", ""},
     };
     for (cli::Option& o : cli::burst_options()) spec.options.push_back(std::move(o));
@@ -108,7 +112,7 @@ int main(int argc, char** argv) {
         if (a.given("freq") && (a.given("f") || a.given("ppd") || a.given("per-bandwidth")))
             throw UsageError("--freq gives the frequencies: it excludes --f, --ppd and --per-bandwidth");
         response::FrfSpec fs;
-        const double v = a.real("speed", 0.0, 2000.0);
+        const double v = a.real("speed");
         fs.damping = response::make_damping(a.str("damping"), a.given("eta") ? a.str("eta") : "",
                                             a.given("beta") ? a.str("beta") : "", a.given("loss") ? a.str("loss") : "");
         fs.quantity = response::parse_quantity(a.str("quantity"));
@@ -132,8 +136,8 @@ int main(int argc, char** argv) {
             if (!lo || !hi || !(*lo > 0) || !(*hi > *lo))
                 throw UsageError("--f '" + band + "': expected A:B with 0 < A < B [Hz]");
             fs.grid.f_lo = *lo, fs.grid.f_hi = *hi;
-            fs.grid.per_decade = static_cast<int>(a.integer("ppd", 1, 100000));
-            fs.grid.per_bandwidth = static_cast<int>(a.integer("per-bandwidth", 0, 1000));
+            fs.grid.per_decade = static_cast<int>(a.integer("ppd"));
+            fs.grid.per_bandwidth = static_cast<int>(a.integer("per-bandwidth"));
         }
         for (const char* o : {"point", "force-point"})  // checked before the input is read
             if (a.given(o) && a.str(o) != "contact" && a.str(o) != "contact2") cli::parse_point_zrt(a.str(o), o);
@@ -141,8 +145,9 @@ int main(int argc, char** argv) {
 
         if (!a.flag("tsv")) ctx.check_container_output();
         io::MatFile in = ctx.read_container();
-        const std::string kind =
-            io::expect_kind_of(in, {"axi-matrices", "fe3d-matrices", "modal-matrices"}, ctx.input_name());
+        const models::Model model =
+            models::model_of(in, {models::Model::Axi, models::Model::Fe3d, models::Model::Modal}, ctx.input_name());
+        const std::string kind = models::matrices_kind(model);
         fs.point = point_option(a, "point", in, kind);
         fs.force_point = point_option(a, "force-point", in, kind);
         const double matrices = solve::container_bytes(in);
@@ -150,19 +155,16 @@ int main(int argc, char** argv) {
         ctx.memory_budget().require({{"matrices read", matrices}, {"their copy", matrices}}, advice);
         const MemoryBudget::Hold held = ctx.memory_budget().hold(2 * matrices, "matrices and their copy");
         const bool axi = kind == "axi-matrices";
-        if (a.given("residual") && kind != "modal-matrices")
-            throw UsageError("--residual applies to modal matrices (Model 2) only");
-        if (!axi && (a.given("basis-fmax") || a.given("harmonics")))
-            throw UsageError("--basis-fmax and --harmonics apply to axi matrices (Model 3) only");
+        a.check_model(model);
         if (kind == "modal-matrices" && fs.method == response::FrfMethod::Direct)
             throw UsageError("--method direct: Model 2 is its modal equations, solved as they are (omit --method)");
         if (axi) {
-            fs.basis_fmax_hz = a.given("basis-fmax") ? a.real("basis-fmax", 1.0, 1e7) : 0.0;
+            fs.basis_fmax_hz = a.given("basis-fmax") ? a.real("basis-fmax") : 0.0;
             if (a.given("harmonics")) fs.harmonics = cli::parse_int_list(a.str("harmonics"), "harmonics", 0, 10000);
         }
         double R = 0;  // the rolling radius of the km/h -> rad/s conversion
         auto speed = [&](double R0, const mesh::SectionMesh& section, double rho) {
-            R = a.given("radius") ? a.real("radius", 1e-3, 100.0) : R0;
+            R = a.given("radius") ? a.real("radius") : R0;
             if (!(R > 0)) throw DataError("the mesh has no rolling radius R0; give --radius");
             fs.Omega = v * units::kmh_to_ms / R;
             fs.speed_kmh = v;

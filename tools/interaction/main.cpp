@@ -102,17 +102,19 @@ int main(int argc, char** argv) {
         {"position", 0, "P", "the track's position (its 'positions': any | sleeper | midspan)", "the track's first"},
         {"roughness", 0, "FILE", "combined roughness spectrum (one-third-octave wavelength bands, dB re 1 um)",
          "share/eulerwheel/roughness/iso3095-limit.rough"},
-        {"speed", 0, "KMH", "train speed (> 0); the wheel's frf must be at it or at rest", "the wheel frf's"},
+        {"speed", 0, "KMH", "train speed (> 0); the wheel's frf must be at it or at rest", "the wheel frf's",
+         cli::Range{0.0, 2000.0}},
         {"wheel-static", 0, "FRF0", "the wheel's frf at speed 0: the same solution, not rotating, for comparison", ""},
-        {"load", 0, "N", "static wheel load", "75000"},
+        {"load", 0, "N", "static wheel load", "75000", cli::Range{1.0, 1e7}},
         {"mesh", 0, "MESH", "the wheel's section (section-mesh or matrices container): tread radius at its contact node",
          ""},
         {"tread-radius", 0, "M", "the tread's transverse radius at the contact [m]: > 0 crowned, < 0 hollow, or flat",
          "from --mesh"},
-        {"wheel-radius", 0, "M", "the wheel's rolling radius [m]", "r of the frf's contact point"},
-        {"rail-head-radius", 0, "M", "the rail head's transverse radius [m]", "the track's rail_head_radius"},
-        {"wheel-youngs", 0, "PA", "the wheel's Young's modulus", "2.1e11"},
-        {"wheel-poisson", 0, "NU", "the wheel's Poisson ratio", "0.3"},
+        {"wheel-radius", 0, "M", "the wheel's rolling radius [m]", "r of the frf's contact point", cli::Range{1e-3, 100.0}},
+        {"rail-head-radius", 0, "M", "the rail head's transverse radius [m]", "the track's rail_head_radius",
+         cli::Range{1e-3, 100.0}},
+        {"wheel-youngs", 0, "PA", "the wheel's Young's modulus", "2.1e11", cli::Range{1e6, 1e13}},
+        {"wheel-poisson", 0, "NU", "the wheel's Poisson ratio", "0.3", cli::Range{-0.99, 0.499}},
         {"contact-stiffness", 0, "N/M", "the normal contact stiffness instead of Hertz's (the patch stays Hertz's)", ""},
         {"lateral-contact", 0, "KIND", "free (no tangential force) | stick (Mindlin's tangential stiffness)", "free"},
         {"contact-filter", 0, "KIND", "dprs | none", "dprs"},
@@ -134,13 +136,13 @@ int main(int argc, char** argv) {
             throw UsageError("the contact needs the wheel's tread radius: give --mesh MESH or --tread-radius M");
         if (a.given("mesh") && a.given("tread-radius"))
             throw UsageError("--mesh and --tread-radius both give the tread radius: give one");
-        const double load = a.real("load", 1.0, 1e7);
-        const double wheel_E = a.real("wheel-youngs", 1e6, 1e13), wheel_nu = a.real("wheel-poisson", -0.99, 0.499);
+        const double load = a.real("load");
+        const double wheel_E = a.real("wheel-youngs"), wheel_nu = a.real("wheel-poisson");
         const std::string lateral = a.choice("lateral-contact", {"free", "stick"});
         const std::string filter = a.choice("contact-filter", {"dprs", "none"});
         std::optional<double> speed_kmh;
         if (a.given("speed")) {
-            speed_kmh = a.real("speed", 0.0, 2000.0);
+            speed_kmh = a.real("speed");
             if (*speed_kmh == 0)
                 throw UsageError(
                     "--speed 0: a roughness spectrum excites nothing at rest (f = V / lambda); give a speed > 0");
@@ -157,8 +159,8 @@ int main(int argc, char** argv) {
         std::optional<double> kappa_tread;
         if (a.given("tread-radius")) kappa_tread = tread_curvature_option(a.str("tread-radius"));
         std::optional<double> R0_option, rail_radius_option;
-        if (a.given("wheel-radius")) R0_option = a.real("wheel-radius", 1e-3, 100.0);
-        if (a.given("rail-head-radius")) rail_radius_option = a.real("rail-head-radius", 1e-3, 100.0);
+        if (a.given("wheel-radius")) R0_option = a.real("wheel-radius");
+        if (a.given("rail-head-radius")) rail_radius_option = a.real("rail-head-radius");
         if (!a.flag("tsv") && !a.flag("bands")) ctx.check_container_output();
 
         // Inputs.

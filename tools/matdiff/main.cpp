@@ -20,8 +20,8 @@ int main(int argc, char** argv) {
         "  The provenance variables tool, version, command and history are not compared unless\n"
         "  --strict. One of A, B may be '-' for stdin. Exit 3 if a file cannot be read.";
     spec.options = {
-        {"rtol", 0, "X", "relative tolerance", "0"},
-        {"atol", 0, "Y", "absolute tolerance", "0"},
+        {"rtol", 0, "X", "relative tolerance", "0", ew::cli::Range{0.0, 1.0}},
+        {"atol", 0, "Y", "absolute tolerance", "0", ew::cli::Range{0.0, std::numeric_limits<double>::max()}},
         {"ignore", 0, "NAMES", "comma-separated variables not to compare", ""},
         {"strict", 0, "", "also compare the provenance variables", ""},
     };
@@ -36,8 +36,8 @@ int main(int argc, char** argv) {
     std::function<int(ew::cli::Context&)> body = [](ew::cli::Context& ctx) {
         const auto& a = ctx.args();
         ew::io::CompareOptions opt;
-        opt.rtol = a.real("rtol", 0.0, 1.0);
-        opt.atol = a.real("atol", 0.0, std::numeric_limits<double>::max());
+        opt.rtol = a.real("rtol");
+        opt.atol = a.real("atol");
         opt.strict = a.flag("strict");
         std::string list = a.str("ignore");
         for (std::size_t p = 0; !list.empty() && p <= list.size();) {

@@ -77,10 +77,11 @@ int main(int argc, char** argv) {
         "  mode_07_3110.8Hz_h3_radial, root_012_300kmh_1234.5Hz_h3_forward_axial.";
     spec.options = {
         {"modes", 0, "LIST", "mode or root numbers (1-based): 3,7,12 or 1:10", "all"},
-        {"track", 0, "N", "the roots of track N of a tracks container", ""},
-        {"sectors", 0, "N", "Model 3: sectors of the 3-D mesh the section is revolved onto", "72"},
+        {"track", 0, "N", "the roots of track N of a tracks container", "", cli::Range{1, 1000000000}},
+        {"sectors", 0, "N", "sectors of the 3-D mesh the section is revolved onto", "72", cli::Range{3, 100000},
+         models::bit(models::Model::Axi)},
         {"scale", 0, "M", "largest displacement of every shape [m]", "5 % of the outer radius", cli::Range{0.0, 1e3, true}},
-        {"phase", 0, "DEG", "glTF and .tsv: the phase shown of a root, u = re cos + im sin", "0"},
+        {"phase", 0, "DEG", "glTF and .tsv: the phase shown of a root, u = re cos + im sin", "0", cli::Range{-1e6, 1e6}},
         {"surface-tsv", 0, "", "write the .tsv surface table of one shape to stdout", ""},
     };
     spec.examples = {
@@ -112,10 +113,10 @@ int main(int argc, char** argv) {
         }
         if (a.given("track") && a.given("modes")) throw UsageError("give --track N or --modes LIST, not both");
         analysis::ShapeSelection sel;
-        if (a.given("track")) sel.track = static_cast<int>(a.integer("track", 1, 1000000000));
+        if (a.given("track")) sel.track = static_cast<int>(a.integer("track"));
         if (a.given("modes")) sel.numbers = cli::parse_int_list(a.str("modes"), "modes", 1, 1000000000);
-        sel.sectors = static_cast<int>(a.integer("sectors", 3, 100000));
-        const double phase = a.real("phase", -1e6, 1e6) * M_PI / 180.0;
+        sel.sectors = static_cast<int>(a.integer("sectors"));
+        const double phase = a.real("phase") * M_PI / 180.0;
         if (a.given("phase") && ext == ".vtu")
             throw UsageError("--phase applies to .gltf, .glb and .tsv (a .vtu has re and im)");
         const double scale = a.given("scale") ? a.real("scale") : 0.0;
@@ -124,9 +125,9 @@ int main(int argc, char** argv) {
         const std::string kind = io::expect_kind_of(in, {"modes", "campbell", "tracks"}, ctx.input_name());
         // Every modes container names its model: one without it is cut short or foreign.
         const std::string model = (kind == "modes" || in.has("model")) ? in.text("model") : std::string();
-        if (a.given("sectors") && model != "axi")
-            throw UsageError("--sectors applies to Model 3 (axi) containers; this one is model '" + model +
-                             "' with its own mesh");
+        if (const auto m = models::from_string(model)) a.check_model(*m);
+        else if (a.given("sectors"))  // not reached for containers of this version: they name their model
+            throw UsageError("--sectors applies to Model 3 (axi) containers; this one is model '" + model + "'");
         if (sel.track > 0 && kind == "tracks" && !in.has("root_track"))
             throw DataError(ctx.input_name() +
                             ": these tracks hold no roots (made by an older mactrack): run mactrack "

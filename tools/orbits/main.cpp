@@ -41,11 +41,11 @@ int main(int argc, char** argv) {
         "  share/eulerwheel/gnuplot/orbits.gp. Otherwise an 'orbits' container with both.";
     spec.options = {
         {"roots", 0, "LIST", "campbell root numbers (1-based): 3,7,12 or 3:12", ""},
-        {"track", 0, "N", "the roots of track N of a tracks container", ""},
+        {"track", 0, "N", "the roots of track N of a tracks container", "", cli::Range{1, 1000000000}},
         {"point", 0, "z,r,theta", "point fixed in space [m, m, deg]", "the nominal contact point"},
         {"tsv", 0, "", "print the table of orbits", ""},
         {"curves", 0, "", "print the sampled orbits for plotting", ""},
-        {"samples", 0, "N", "points per orbit (closed: the last is the first)", "73"},
+        {"samples", 0, "N", "points per orbit (closed: the last is the first)", "73", cli::Range{3, 100000}},
     };
     spec.examples = {
         {"profile2mesh | assemble --harmonics 2 | campbell --speed 0:300:100 --fmax 1000 | orbits --roots 1:8 --tsv",
@@ -59,9 +59,9 @@ int main(int argc, char** argv) {
         const auto& a = ctx.args();
         if (a.given("track") == a.given("roots")) throw UsageError("give --track N or --roots LIST (one of them)");
         if (a.flag("tsv") && a.flag("curves")) throw UsageError("give --tsv or --curves, not both");
-        const int samples = static_cast<int>(a.integer("samples", 3, 100000));
+        const int samples = static_cast<int>(a.integer("samples"));
         analysis::OrbitSelection sel;
-        if (a.given("track")) sel.track = static_cast<int>(a.integer("track", 1, 1000000000));
+        if (a.given("track")) sel.track = static_cast<int>(a.integer("track"));
         else sel.roots = cli::parse_int_list(a.str("roots"), "roots", 1, 1000000000);
         if (a.given("point")) sel.point = cli::parse_point_zrt(a.str("point"), "point");
         if (!a.flag("tsv") && !a.flag("curves")) ctx.check_container_output();

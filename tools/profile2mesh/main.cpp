@@ -94,8 +94,9 @@ int main(int argc, char** argv) {
         {"wheelset", 0, "NAME", "built-in wheelset (share/eulerwheel/wheelsets/NAME.wheelset), e.g. standard", ""},
         {"profile", 0, "FILE", "read a text profile from FILE ('-' = stdin); same as -i FILE", ""},
         {"units", 0, "mm|m", "units of a text profile's coordinates", "mm"},
-        {"size", 0, "MM", "target element edge length in mm", ew::io::text::fmt("%.4g", g::kDefaultSizeMm)},
-        {"order", 0, "1|2", "1: Q4 elements, 2: Q8 (serendipity) elements", "1"},
+        {"size", 0, "MM", "target element edge length in mm", ew::io::text::fmt("%.4g", g::kDefaultSizeMm),
+         ew::cli::Range{0.05, 1000.0}},
+        {"order", 0, "1|2", "1: Q4 elements, 2: Q8 (serendipity) elements", "1", ew::cli::Range{1, 2}},
     };
     spec.examples = {
         {"profile2mesh > wheel.mesh.mat", "the built-in 853 mm wheel, paper-size Q4 mesh (345 nodes)"},
@@ -119,8 +120,8 @@ int main(int argc, char** argv) {
             throw ew::UsageError("--wheelset excludes --wheel and a text profile (-i/--profile)");
         if (!from_text && a.given("units"))
             throw ew::UsageError("--units applies to text profiles (-i/--profile); built-in wheels are in mm");
-        const double size = a.real("size", 0.05, 1000.0) * 1e-3;
-        const long order = a.integer("order", 1, 2);
+        const double size = a.real("size") * 1e-3;
+        const long order = a.integer("order");
         const double spacing = std::min(size / 2, 2e-3);
         ctx.check_container_output();
 

@@ -54,16 +54,24 @@ int main(int argc, char** argv) {
         {"eta", 0, "X", "hysteretic loss factor (as frf)", ""},
         {"beta", 0, "S", "viscous coefficient [s] (as frf)", ""},
         {"loss", 0, "TABLE", "modal loss factors (as frf)", ""},
-        {"basis-fmax", 0, "HZ", "Ritz basis: modes below HZ per harmonic (as frf)", "2 x the top frequency (>= +2 kHz)"},
-        {"rail-radius-vertical", 0, "M", "equivalent cylinder of the rail for vertical motion [m]", "0.075"},
-        {"rail-radius-lateral", 0, "M", "equivalent cylinder of the rail for lateral motion [m]", "0.086"},
-        {"sleeper-length", 0, "M", "the radiating length of the half sleeper across the track [m]", "1.25"},
-        {"sleeper-width", 0, "M", "the sleeper's width along the track [m]", "0.25"},
-        {"decay-scale", 0, "X", "multiply the track's decay rates by X (a study of their effect)", "1"},
-        {"contact", 0, "N", "a wheelset's contact of the interaction: 1 (its first wheel, z > 0) or 2", "1"},
+        {"basis-fmax", 0, "HZ", "Ritz basis: modes below HZ per harmonic (as frf)", "2 x the top frequency (>= +2 kHz)",
+         cli::Range{1.0, 1e6}},
+        {"rail-radius-vertical", 0, "M", "equivalent cylinder of the rail for vertical motion [m]", "0.075",
+         cli::Range{1e-3, 1.0}},
+        {"rail-radius-lateral", 0, "M", "equivalent cylinder of the rail for lateral motion [m]", "0.086",
+         cli::Range{1e-3, 1.0}},
+        {"sleeper-length", 0, "M", "the radiating length of the half sleeper across the track [m]", "1.25",
+         cli::Range{1e-2, 10.0}},
+        {"sleeper-width", 0, "M", "the sleeper's width along the track [m]", "0.25", cli::Range{1e-2, 10.0}},
+        {"decay-scale", 0, "X", "multiply the track's decay rates by X (a study of their effect)", "1",
+         cli::Range{1e-3, 1e3}},
+        {"contact", 0, "N", "a wheelset's contact of the interaction: 1 (its first wheel, z > 0) or 2", "1",
+         cli::Range{1, 2}},
         {"wheel-radiation", 0, "MODEL", "the wheel's radiation: efficiency (laws by mode type) | bem", "efficiency"},
-        {"bem-element", 0, "MM", "bem: the longest boundary element [mm] (and at most a wavelength / 8)", "20"},
-        {"bem-per-band", 0, "N", "bem: BEM frequencies per one-third octave (its matrices interpolated between)", "2"},
+        {"bem-element", 0, "MM", "bem: the longest boundary element [mm] (and at most a wavelength / 8)", "20",
+         cli::Range{1.0, 1000.0}},
+        {"bem-per-band", 0, "N", "bem: BEM frequencies per one-third octave (its matrices interpolated between)", "2",
+         cli::Range{1, 20}},
         {"tsv", 0, "", "print the band table instead of the container", ""},
         {"totals", 0, "", "print one row of A-weighted totals instead of the container", ""},
     };
@@ -81,24 +89,24 @@ int main(int argc, char** argv) {
         if (!a.given("wheel"))
             throw UsageError("--wheel AXI is required (the wheel's axi-matrices, for its surface velocity)");
         noise::NoiseGeometry g;
-        g.rail_radius_vertical = a.real("rail-radius-vertical", 1e-3, 1.0);
-        g.rail_radius_lateral = a.real("rail-radius-lateral", 1e-3, 1.0);
-        g.sleeper_length = a.real("sleeper-length", 1e-2, 10.0);
-        g.sleeper_width = a.real("sleeper-width", 1e-2, 10.0);
-        g.decay_scale = a.real("decay-scale", 1e-3, 1e3);
+        g.rail_radius_vertical = a.real("rail-radius-vertical");
+        g.rail_radius_lateral = a.real("rail-radius-lateral");
+        g.sleeper_length = a.real("sleeper-length");
+        g.sleeper_width = a.real("sleeper-width");
+        g.decay_scale = a.real("decay-scale");
         noise::WheelRadiationSpec ws;
         ws.damping = response::make_damping(a.str("damping"), a.given("eta") ? a.str("eta") : "",
                                             a.given("beta") ? a.str("beta") : "", a.given("loss") ? a.str("loss") : "");
         std::optional<double> basis_fmax;
-        if (a.given("basis-fmax")) basis_fmax = a.real("basis-fmax", 1.0, 1e6);
+        if (a.given("basis-fmax")) basis_fmax = a.real("basis-fmax");
         ws.threads = ctx.threads();
-        ws.contact = static_cast<int>(a.integer("contact", 1, 2));
+        ws.contact = static_cast<int>(a.integer("contact"));
         const std::string radiation = a.str("wheel-radiation");
         if (radiation != "efficiency" && radiation != "bem")
             throw UsageError("--wheel-radiation " + radiation + ": efficiency or bem");
         noise::WheelBemSpec bs;
-        bs.element_max = a.real("bem-element", 1.0, 1000.0) * 1e-3;
-        bs.per_band = static_cast<int>(a.integer("bem-per-band", 1, 20));
+        bs.element_max = a.real("bem-element") * 1e-3;
+        bs.per_band = static_cast<int>(a.integer("bem-per-band"));
         bs.threads = ctx.threads();
         if (radiation != "bem" && (a.given("bem-element") || a.given("bem-per-band")))
             throw UsageError("--bem-element and --bem-per-band are for --wheel-radiation bem");

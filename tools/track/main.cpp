@@ -63,7 +63,7 @@ int main(int argc, char** argv) {
         {"support", 0, "KIND", "continuous | discrete", "discrete"},
         {"beam", 0, "THEORY", "timoshenko | euler-bernoulli", "timoshenko"},
         {"f", 0, "A:B", "frequency band [Hz]", "10:5000"},
-        {"points", 0, "N", "frequencies, logarithmically spaced over the band", "400"},
+        {"points", 0, "N", "frequencies, logarithmically spaced over the band", "400", cli::Range{2, 1000000}},
         {"tsv", 0, "", "print the receptance table instead of the container", ""},
         {"decay", 0, "", "with --tsv: print the decay-rate table instead", ""},
     };
@@ -92,7 +92,7 @@ int main(int argc, char** argv) {
         const auto hi = colon == std::string::npos ? std::nullopt : cli::parse_real(band.substr(colon + 1));
         if (!lo || !hi || !(*lo > 0) || !(*hi > *lo) || *hi > 1e6)
             throw UsageError("--f '" + band + "': expected A:B with 0 < A < B <= 1e6 [Hz]");
-        const long n = a.integer("points", 2, 1000000);
+        const long n = a.integer("points");
         // Options are checked before the track file is read: a bad command line is exit 2
         // whatever the file holds.
         std::vector<std::pair<std::string, double>> overrides;
