@@ -20,7 +20,7 @@ new=$(cd "$2" && pwd) || exit 2
 src=$(cd "$(dirname "$0")/.." && pwd)
 work=${3:-$(mktemp -d /tmp/compare_outputs.XXXXXX)}
 mkdir -p "$work"
-for t in profile2mesh extrude3d assemble modes campbell mactrack frf orbits modeshapes couplingmap matinfo matdiff; do
+for t in profile2mesh extrude3d assemble modes campbell mactrack frf orbits modeshapes couplingmap matinfo matdiff track interaction rollnoise; do
     for b in "$base" "$new"; do [[ -x $b/$t ]] || { echo "compare_outputs: no $b/$t" >&2; exit 2; }; done
 done
 
@@ -47,6 +47,15 @@ pipelines() {
     couplingmap --tsv -i wheel.modal.mat > p-coupling.tsv
     campbell --speed 270:280:0.5 -i wheel.modal.mat | mactrack -o tracks.mat
     orbits --track 1 --tsv -i tracks.mat > p-orbits.tsv
+    # docs/rolling-noise.md's chain, the wheel rotating and at rest
+    assemble -i wheel.mesh.mat -o noise.axi.mat
+    frf -i noise.axi.mat --speed 200 -o f200.mat && frf -i noise.axi.mat -o f0.mat && track -o t.mat
+    interaction --wheel f200.mat --wheel-static f0.mat --track t.mat --mesh wheel.mesh.mat -o i200.mat
+    rollnoise -i i200.mat --track t.mat --wheel noise.axi.mat -o noise200.mat
+    rollnoise -i i200.mat --track t.mat --wheel noise.axi.mat --tsv > p-rollnoise.tsv
+    rollnoise -i i200.mat --track t.mat --wheel noise.axi.mat --totals > p-noise-totals.tsv
+    campbell --speed 0:300:10 -i wheel.modal.mat | mactrack --tsv > p-modal-tracks.tsv
+    assemble -i wheel.mesh.mat | campbell --speed 0:300:10 | mactrack --events > p-events-axi.tsv
 }
 
 run() {  # BIN DIR

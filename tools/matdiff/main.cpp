@@ -21,7 +21,7 @@ int main(int argc, char** argv) {
         "  --strict. One of A, B may be '-' for stdin. Exit 3 if a file cannot be read.";
     spec.options = {
         {"rtol", 0, "X", "relative tolerance", "0", ew::cli::Range{0.0, 1.0}},
-        {"atol", 0, "Y", "absolute tolerance", "0", ew::cli::Range{0.0, std::numeric_limits<double>::max()}},
+        {"atol", 0, "Y", "absolute tolerance", "0", ew::cli::Range{0.0, std::numeric_limits<double>::infinity()}},
         {"ignore", 0, "NAMES", "comma-separated variables not to compare", ""},
         {"strict", 0, "", "also compare the provenance variables", ""},
     };
