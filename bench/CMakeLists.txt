@@ -8,3 +8,6 @@ set_target_properties(bench_bem_axi PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_
 add_executable(bench_wheel_radiation bench_wheel_radiation.cpp)
 target_link_libraries(bench_wheel_radiation PRIVATE eulerwheel)
 set_target_properties(bench_wheel_radiation PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bench)
+add_executable(bench_bem_scan bench_bem_scan.cpp)
+target_link_libraries(bench_bem_scan PRIVATE eulerwheel)
+set_target_properties(bench_bem_scan PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bench)

@@ -69,7 +69,7 @@ WheelBem::WheelBem(const mesh::SectionMesh& m, const WheelRadiator& w, double f0
     radiation::Fluid fluid;
     fluid.density = air.rho, fluid.sound_speed = air.c;
     radiation::BemOptions opt;
-    opt.formulation = radiation::Formulation::chief;
+    opt.formulation = spec.formulation;
     opt.chief_count = spec.chief_count;
     opt.threads = spec.threads;
     opt.max_memory = spec.max_memory;

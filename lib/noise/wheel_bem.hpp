@@ -17,6 +17,7 @@
 #include "mesh/section_mesh.hpp"
 #include "noise/radiation_efficiency.hpp"
 #include "noise/wheel_radiation.hpp"
+#include "radiation/bem_axi.hpp"
 
 #include <Eigen/Dense>
 #include <array>
@@ -27,6 +28,9 @@ namespace ew::noise {
 struct WheelBemSpec {
     double element_max = 0.02;  // [m]; and at most a wavelength / 8
     int per_band = 2;           // BEM frequencies per one-third octave
+    // CHIEF (the default) or Burton-Miller: both free of fictitious frequencies, so that the
+    // two can check each other (bench/bem_scan.sh); plain only for that comparison.
+    radiation::Formulation formulation = radiation::Formulation::chief;
     int chief_count = 16;
     int threads = 1;
     double max_memory = 4e9;  // [bytes]: AxiBem's own check (the caller checks wheel_bem_memory first)
