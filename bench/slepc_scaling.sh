@@ -6,6 +6,10 @@
 #   bench/slepc_scaling.sh [BIN [WORKDIR]]   BIN: the tools (default <repo>/build/bin)
 # Environment: SECTORS (space-separated extrude3d --sectors of the built-in H8 wheel; default
 #   "36 72": about 37k and 75k DOF; 132 is the paper's 136,620 DOF), FMAX (5000 Hz).
+# CAMPBELL_SECTORS (default none): the same for `campbell --speed 300` (one speed, the rotating
+#   3-D problem, fixed frame, roots below CAMPBELL_FMAX, default 2000 Hz), serial against
+#   `mpirun -np 1|2 campbell --backend slepc`, with the worst relative difference of the roots
+#   (of those whose error bounds are below 1e-8 in both); MODES=0 skips the modes table.
 # Prints `uptime` before and after (the machine is shared) and a Markdown table. Each rank's
 # peak memory is GNU time's maximum resident set (VmHWM) of that rank's process; its CPU
 # seconds (user + system) are shown beside the wall times, which a loaded machine inflates.
@@ -16,11 +20,14 @@ work=${2:-$(mktemp -d)}
 mkdir -p "$work"
 fmax=${FMAX:-5000}
 export OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 OMPI_MCA_rmaps_base_oversubscribe=1
-for t in profile2mesh extrude3d assemble modes matinfo eulerwheel-slepc; do
+for t in profile2mesh extrude3d assemble modes campbell matinfo eulerwheel-slepc; do
     [ -x "$bin/$t" ] || { echo "slepc_scaling: $bin/$t missing (build with EW_SLEPC)" >&2; exit 1; }
 done
 [ -x /usr/bin/time ] || { echo "slepc_scaling: GNU time (/usr/bin/time) missing" >&2; exit 1; }
 echo "uptime before: $(uptime)"
+mb() { awk '{ printf "%.0f", $2 / 1024 }' "$1"; }
+cpu() { awk '{ printf "%.1f", $3 + $4 }' "$1"; }
+if [ "${MODES:-1}" != 0 ]; then
 echo
 echo "| sectors | DOF | modes (Sturm) | wall: serial / SLEPc 1 rank / 2 ranks | efficiency 2 ranks (wall) | CPU s: serial / 1 rank / 2 ranks (r0, r1) | peak MB: serial / 1 rank / 2 ranks (r0, r1) |"
 echo "|---|---|---|---|---|---|---|"
@@ -38,11 +45,41 @@ for n in ${SECTORS:-36 72}; do
     [ "$s0" = "$s1" ] && [ "$s0" = "$s2" ] || { echo "slepc_scaling: Sturm counts differ: $s0 $s1 $s2" >&2; exit 1; }
     ts=$(cut -d' ' -f1 "$tag.t.serial") t1=$(cut -d' ' -f1 "$tag.t.1.0")
     t2=$(cat "$tag".t.2.* | awk '{ if ($1 > m) m = $1 } END { print m }')
-    mb() { awk '{ printf "%.0f", $2 / 1024 }' "$1"; }
     eff=$(awk -v a="$t1" -v b="$t2" 'BEGIN { printf "%.2f", a / (2 * b) }')
-    cpu() { awk '{ printf "%.1f", $3 + $4 }' "$1"; }
     echo "| $n | $dof | $s0 | ${ts} / ${t1} / ${t2} s | $eff | $(cpu "$tag.t.serial") / $(cpu "$tag.t.1.0") / $(cpu "$tag.t.2.0"), $(cpu "$tag.t.2.1") | $(mb "$tag.t.serial") / $(mb "$tag.t.1.0") / $(mb "$tag.t.2.0"), $(mb "$tag.t.2.1") |"
     rm -f "$tag".*.mat
 done
+fi
+if [ -n "${CAMPBELL_SECTORS:-}" ]; then
+cfmax=${CAMPBELL_FMAX:-2000}
+# roots FILE: omega and error bound [rad/s] of each root, one line each.
+roots() {
+    paste <("$bin/matinfo" --dump --var root_omega "$1" | tail -n +3) <("$bin/matinfo" --dump --var root_error_hz "$1" | tail -n +3)
+}
+worst() {
+    paste <(roots "$1") <(roots "$2") | awk '{ w = $1 < 0 ? -$1 : $1; if (w == 0) next; e = 6.283185307179586 * ($2 > $4 ? $2 : $4)
+        if (e > 1e-8 * w) next; d = ($1 - $3) / w; if (d < 0) d = -d; if (d > m) m = d } END { printf "%.1e", m }'
+}
+echo
+echo "campbell --speed 300 --fmax $cfmax (one speed, fixed frame):"
+echo
+echo "| sectors | DOF | roots | wall: serial / SLEPc 1 rank / 2 ranks | CPU s: serial / 1 rank / 2 ranks (r0, r1) | peak MB: serial / 1 rank / 2 ranks (r0, r1) | worst rel. diff. 1, 2 ranks |"
+echo "|---|---|---|---|---|---|---|"
+for n in $CAMPBELL_SECTORS; do
+    tag=$work/c$n
+    "$bin/profile2mesh" | "$bin/extrude3d" --sectors "$n" | "$bin/assemble" --model fe3d -o "$tag.fe3d.mat"
+    dof=$("$bin/matinfo" "$tag.fe3d.mat" | awk '$1 == "M" { split($3, s, "x"); print s[1] }')
+    /usr/bin/time -f "%e %M %U %S" -o "$tag.t.serial" "$bin/campbell" --speed 300 --fmax "$cfmax" -i "$tag.fe3d.mat" -o "$tag.serial.mat"
+    for np in 1 2; do
+        mpirun -np $np sh -c '/usr/bin/time -f "%e %M %U %S" -o "$0.t.$1.$OMPI_COMM_WORLD_RANK" "$2/campbell" --backend slepc --speed 300 --fmax "$3" -i "$0.fe3d.mat" -o "$0.slepc$1.mat"' \
+            "$tag" "$np" "$bin" "$cfmax"
+    done
+    nr=$("$bin/matinfo" --dump --var root_omega "$tag.serial.mat" | tail -n +3 | wc -l)
+    ts=$(cut -d' ' -f1 "$tag.t.serial") t1=$(cut -d' ' -f1 "$tag.t.1.0")
+    t2=$(cat "$tag".t.2.* | awk '{ if ($1 > m) m = $1 } END { print m }')
+    echo "| $n | $dof | $nr | ${ts} / ${t1} / ${t2} s | $(cpu "$tag.t.serial") / $(cpu "$tag.t.1.0") / $(cpu "$tag.t.2.0"), $(cpu "$tag.t.2.1") | $(mb "$tag.t.serial") / $(mb "$tag.t.1.0") / $(mb "$tag.t.2.0"), $(mb "$tag.t.2.1") | $(worst "$tag.serial.mat" "$tag.slepc1.mat"), $(worst "$tag.serial.mat" "$tag.slepc2.mat") |"
+    rm -f "$tag".*.mat
+done
+fi
 echo
 echo "uptime after: $(uptime)"

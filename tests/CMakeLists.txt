@@ -70,4 +70,7 @@ if(EW_SLEPC)
   add_test(NAME mpi.slepc_modes COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/mpi/slepc_modes.sh)
   set_tests_properties(mpi.slepc_modes PROPERTIES LABELS "mpi"
     ENVIRONMENT "EW_BIN=${CMAKE_BINARY_DIR}/bin;EW_SRC=${CMAKE_SOURCE_DIR};LANG=C;LC_ALL=C")
+  add_test(NAME mpi.slepc_campbell COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/mpi/slepc_campbell.sh)
+  set_tests_properties(mpi.slepc_campbell PROPERTIES LABELS "mpi"
+    ENVIRONMENT "EW_BIN=${CMAKE_BINARY_DIR}/bin;EW_SRC=${CMAKE_SOURCE_DIR};LANG=C;LC_ALL=C")
 endif()

@@ -100,13 +100,18 @@ CampbellResult campbell_solid(const models::Fe3dMatrices& m, const CampbellSpec&
     Progress basis("campbell: non-rotating basis (factorisation, Lanczos)");
     solve::SolidGyroscopicSolver solver(gm, opt);
     basis.finish();
-
     const int ns = static_cast<int>(spec.Omega.size());
-    const int workers = std::max(1, std::min(spec.threads, ns));
+    return campbell_solid_sweep(m, spec, solver.basis_size(), std::max(1, std::min(spec.threads, ns)),
+                                [&](double Omega) { return solver.solve(Omega); });
+}
+
+CampbellResult campbell_solid_sweep(const models::Fe3dMatrices& m, const CampbellSpec& spec, Eigen::Index basis_size,
+                                    int workers, const SolidPointSolver& solve) {
+    const int ns = static_cast<int>(spec.Omega.size());
     const double n = static_cast<double>(m.M.rows());
     // Each speed enriches its own copy of the reduced basis V (n x q).
     const MemoryBudget::Hold bases_held = process_memory_budget().hold(
-        8.0 * n * static_cast<double>(solver.basis_size()) * (1 + workers), "reduced basis and a copy per worker");
+        8.0 * n * static_cast<double>(basis_size) * (1 + workers), "reduced basis and a copy per worker");
     // Each speed's roots are labelled by the worker that found them, and their complex
     // shapes dropped there: the sweep keeps one copy of every shape, the result's.
     const SolidModeLabeller labeller(m.mesh, m.material);
@@ -114,7 +119,7 @@ CampbellResult campbell_solid(const models::Fe3dMatrices& m, const CampbellSpec&
     std::vector<std::vector<CampbellRoot>> found(ns);
     Progress sweep("campbell: speeds", ns);
     auto point = [&](int s, int) {
-        sol[s] = solver.solve(spec.Omega[s]);
+        sol[s] = solve(spec.Omega[s]);
         if (labeller.wheelset()) mirror_parity(labeller.mirror(), m.M, sol[s].roots);
         for (auto& gr : sol[s].roots) {
             Eigen::VectorXd xr = gr.x.real(), xi = gr.x.imag();

@@ -9,6 +9,9 @@
 #include "analysis/campbell_axi.hpp"
 #include "analysis/labels_fe3d.hpp"
 #include "models/matrices_fe3d.hpp"
+#include "solve/gyro_fe3d.hpp"
+
+#include <functional>
 
 namespace ew::analysis {
 
@@ -18,6 +21,14 @@ struct SolidCampbellOptions {
 
 CampbellResult campbell_solid(const models::Fe3dMatrices& m, const CampbellSpec& spec,
                               const SolidCampbellOptions& options = {});
+
+// The sweep behind campbell_solid for a solver of one speed given by the caller (the
+// distributed backend's, distributed/gyro_petsc): each speed's roots labelled (a
+// wheelset's coincident roots split by parity), sorted and counted as campbell_solid's.
+// `workers` speeds at once (1 for a collective solver); `basis_size` sizes the memory held.
+using SolidPointSolver = std::function<solve::SolidGyroSolution(double Omega)>;
+CampbellResult campbell_solid_sweep(const models::Fe3dMatrices& m, const CampbellSpec& spec, Eigen::Index basis_size,
+                                    int workers, const SolidPointSolver& solve);
 
 // As put_campbell, model 'fe3d': X and Xi (real and imaginary parts of the shapes), M,
 // mesh_* (the solid mesh). mactrack does not read it yet.

@@ -28,13 +28,17 @@ PetscInt inertia_at(PetscInt n, const PetscReal* shifts, const PetscInt* inertia
     return -1;
 }
 
-}  // namespace
-
-solve::SymModes lowest_modes_slepc(MPI_Comm comm, const DistributedFe3d& m, double lambda_max) {
-    int rank = 0;
-    MPI_Comm_rank(comm, &rank);
-    const double lo = -1e-2 * lambda_max;  // as the serial shift: below the rigid modes
+// The sliced solve, checked by its certificate: the solver, the Sturm count, and the
+// eigenpairs' indices by ascending eigenvalue.
+struct Sliced {
     EpsHandle h;
+    PetscInt sturm = 0;
+    std::vector<PetscInt> order;
+};
+
+void solve_sliced(MPI_Comm comm, const DistributedFe3d& m, double lambda_max, Sliced& out) {
+    const double lo = -1e-2 * lambda_max;  // as the serial shift: below the rigid modes
+    EpsHandle& h = out.h;
     petsc_check(EPSCreate(comm, &h.eps), "creating the eigensolver");
     EPS eps = h.eps;
     petsc_check(EPSSetOperators(eps, m.K, m.M), "EPSSetOperators");
@@ -86,9 +90,6 @@ solve::SymModes lowest_modes_slepc(MPI_Comm comm, const DistributedFe3d& m, doub
                              ": the stiffness has negative eigenvalues (unstable or inconsistent "
                              "model: assemble never writes one); rebuild the matrices with assemble");
 
-    solve::SymModes out;
-    out.sturm_count = static_cast<int>(below_hi);
-    out.lambda_max = lambda_max;
     // Every eigenvalue of the interval is one of the count (SLEPc keeps none outside it).
     std::vector<double> lam(static_cast<size_t>(nconv));
     for (PetscInt i = 0; i < nconv; ++i) {
@@ -101,9 +102,25 @@ solve::SymModes lowest_modes_slepc(MPI_Comm comm, const DistributedFe3d& m, doub
     if (nconv != below_hi || in_band != nconv)
         throw NumericalError("SLEPc found " + std::to_string(in_band) +
                              " eigenvalues below the bound but the Sturm count is " + std::to_string(below_hi));
-    std::vector<PetscInt> order(static_cast<size_t>(nconv));
-    std::iota(order.begin(), order.end(), 0);
-    std::stable_sort(order.begin(), order.end(), [&](PetscInt a, PetscInt b) { return lam[a] < lam[b]; });
+    out.sturm = below_hi;
+    out.order.resize(static_cast<size_t>(nconv));
+    std::iota(out.order.begin(), out.order.end(), 0);
+    std::stable_sort(out.order.begin(), out.order.end(), [&](PetscInt a, PetscInt b) { return lam[a] < lam[b]; });
+}
+
+}  // namespace
+
+solve::SymModes lowest_modes_slepc(MPI_Comm comm, const DistributedFe3d& m, double lambda_max) {
+    int rank = 0;
+    MPI_Comm_rank(comm, &rank);
+    Sliced sl;
+    solve_sliced(comm, m, lambda_max, sl);
+    EPS eps = sl.h.eps;
+    const PetscInt nconv = static_cast<PetscInt>(sl.order.size());
+    const std::vector<PetscInt>& order = sl.order;
+    solve::SymModes out;
+    out.sturm_count = static_cast<int>(sl.sturm);
+    out.lambda_max = lambda_max;
 
     // The vectors to rank 0, one at a time (the container is written there).
     Vec x, x0;
@@ -131,6 +148,31 @@ solve::SymModes lowest_modes_slepc(MPI_Comm comm, const DistributedFe3d& m, doub
     }
     VecScatterDestroy(&to0);
     VecDestroy(&x0);
+    VecDestroy(&x);
+    return out;
+}
+
+LocalModes lowest_modes_local(MPI_Comm comm, const DistributedFe3d& m, double lambda_max) {
+    Sliced sl;
+    solve_sliced(comm, m, lambda_max, sl);
+    LocalModes out;
+    out.sturm_count = static_cast<int>(sl.sturm);
+    const auto k = static_cast<Eigen::Index>(sl.order.size());
+    Vec x;
+    petsc_check(MatCreateVecs(m.K, &x, nullptr), "MatCreateVecs");
+    PetscInt nloc = 0;
+    petsc_check(VecGetLocalSize(x, &nloc), "VecGetLocalSize");
+    out.lambda.resize(k);
+    out.X.resize(nloc, k);
+    for (Eigen::Index c = 0; c < k; ++c) {
+        PetscScalar kr, ki;
+        petsc_check(EPSGetEigenpair(sl.h.eps, sl.order[static_cast<size_t>(c)], &kr, &ki, x, nullptr), "EPSGetEigenpair");
+        const PetscScalar* a = nullptr;
+        petsc_check(VecGetArrayRead(x, &a), "VecGetArrayRead");
+        out.X.col(c) = Eigen::Map<const Eigen::VectorXd>(a, nloc);
+        petsc_check(VecRestoreArrayRead(x, &a), "VecRestoreArrayRead");
+        out.lambda[c] = PetscRealPart(kr);
+    }
     VecDestroy(&x);
     return out;
 }

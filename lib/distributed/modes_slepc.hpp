@@ -21,6 +21,16 @@ namespace ew::distributed {
 // the slicing fails, the lower count is not 0, or the modes found are not the count.
 solve::SymModes lowest_modes_slepc(MPI_Comm comm, const DistributedFe3d& m, double lambda_max);
 
+// The same solve with the vectors left distributed: every rank gets the eigenvalues
+// (ascending) and its own rows of the M-normalised vectors (for the rotating solver's basis,
+// distributed/gyro_petsc).
+struct LocalModes {
+    Eigen::VectorXd lambda;
+    Eigen::MatrixXd X;  // this rank's rows x count
+    int sturm_count = 0;
+};
+LocalModes lowest_modes_local(MPI_Comm comm, const DistributedFe3d& m, double lambda_max);
+
 // Rank 0's last step, as solve::lowest_modes ends: degenerate clusters given their
 // canonical basis (solve/canonical_basis) and signs normalised, with the serial M.
 void canonical_modes(solve::SymModes& sm, const io::SparseReal& M);

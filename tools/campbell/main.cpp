@@ -1,7 +1,9 @@
 // campbell: frequencies of the rotating wheel over a range of speeds.
 #include "analysis/harmonic_content.hpp"
 #include "analysis/verbs.hpp"
+#include "cli/backend.hpp"
 #include "cli/burst_check.hpp"
+#include "cli/campbell_checks.hpp"
 #include "cli/ranges.hpp"
 #include "cli/tool.hpp"
 #include "solve/memory_estimates.hpp"
@@ -16,13 +18,6 @@
 using namespace ew;
 using models::bit;
 using models::Model;
-
-namespace {
-// A root whose error bound exceeds this share of its frequency (of 1 Hz below 1 Hz, the
-// scale the solvers use for zero roots) is not certified. Measured on the coarse wheel,
-// 0-3000 km/h: elastic roots below 1e-7 (the solvers' aim), rigid ones 6e-4.
-constexpr double kCertifiedRel = 1e-2, kCertifiedFloorHz = 1.0;
-}  // namespace
 
 int main(int argc, char** argv) {
     cli::Spec spec;
@@ -68,7 +63,9 @@ int main(int argc, char** argv) {
         "  (tilted by --contact-angle to the field side), Mindlin's stick stiffness across it with\n"
         "  --lateral-contact stick. Model 3 couples every harmonic (each root labelled by its dominant\n"
         "  harmonic, root_share its part); Models 1 and 2 add the spring to K. Still certified by the\n"
-        "  inertia count (docs/track.md, 'The wheel on the track').";
+        "  inertia count (docs/track.md, 'The wheel on the track').\n"
+        "  --backend slepc (fe3d): the same roots, labels and certificate from the distributed PETSc/SLEPc\n"
+        "  solver, run as `mpirun -np N campbell --backend slepc ...` (docs/distributed.md).";
     spec.options = {
         {"speed", 0, "A:B:STEP", "vehicle speeds [km/h]", "0:300:5"},
         {"omega", 0, "A:B:STEP", "wheel angular speeds [rad/s] instead of --speed", ""},
@@ -105,6 +102,7 @@ int main(int argc, char** argv) {
         {"lateral-contact", 0, "KIND", "free (no tangential force) | stick (Mindlin's tangential stiffness)", "free"},
         {"rail-head-radius", 0, "M", "the rail head's transverse radius for Hertz", "0.3", cli::Range{0.0, 10.0, true}},
     };
+    spec.options.push_back(cli::backend_option());
     for (cli::Option& o : cli::burst_options()) spec.options.push_back(std::move(o));
     spec.examples = {
         {"profile2mesh | assemble | campbell --speed 0:300:50 --tsv", "Campbell diagram of the built-in wheel"},
@@ -125,6 +123,7 @@ int main(int argc, char** argv) {
          "a 3-lobed wheel in the rotating frame, and the frequencies a fixed observer sees each root at"},
     };
     return cli::run(argc, argv, spec, [&](cli::Context& ctx) {
+        cli::exec_backend_if_asked(ctx.args(), "campbell", argc, argv);
         const auto& a = ctx.args();
         if (a.given("speed") && a.given("omega")) throw UsageError("give --speed or --omega, not both");
         if (a.given("omega") && a.given("radius")) throw UsageError("--radius only applies to --speed");
@@ -215,43 +214,8 @@ int main(int argc, char** argv) {
             on_track ? analysis::campbell_on_track(m, cs, spring, so) : analysis::campbell(m, cs, so);
         const double dt = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
         ctx.detail(analysis::campbell_summary(r, m, cs, dt));
-        const models::Stiffening stiff = models::stiffening(m);
-        const bool keep = a.flag("keep-uncertified");
-        // The roots first: a run that fails says one line.
-        // A root is a result when its error bound is small beside its frequency (the solver
-        // aims at 1e-7 relative, 1e-6 for fe3d): one that is not is an error, not a row.
-        // A rigid root at zero (below kRigidHz: the spin, the translations) is zero by the
-        // physics; its bound (the residual of a near-null vector: up to 1e2 Hz from the
-        // unreduced solver on a wheelset) is not a frequency's. A rigid root at a frequency
-        // (the tilt whirl) is checked as any other.
-        {
-            size_t bad = 0, worst = 0;
-            double worst_ratio = 0;
-            for (size_t k = 0; k < r.roots.size(); ++k) {
-                const analysis::CampbellRoot& c = r.roots[k];
-                if (c.label.family == analysis::Family::Rigid && c.freq_hz() < analysis::kRigidHz) continue;
-                const double ratio = c.error_hz / std::max(units::rad_to_hz(std::abs(c.omega)), kCertifiedFloorHz);
-                if (ratio <= kCertifiedRel) continue;
-                ++bad;
-                if (!(ratio <= worst_ratio)) worst = k, worst_ratio = ratio;
-            }
-            if (bad > 0) {
-                const analysis::CampbellRoot& c = r.roots[worst];
-                char msg[320];
-                std::snprintf(msg, sizeof msg,
-                              "%zu roots are not certified (error bound above %.0e of the frequency); the worst: h = %d, "
-                              "%.6g Hz at %.6g km/h, error_hz %.2e",
-                              bad, kCertifiedRel, c.h, c.freq_hz(), r.speed_kmh[c.speed], c.error_hz);
-                if (!keep) throw NumericalError(std::string(msg) + "; --keep-uncertified writes them anyway");
-                ctx.warn(msg);
-            }
-        }
-        if (r.certified_points < r.points && stiff != models::Stiffening::Paper && !a.flag("no-sturm")) {
-            if (fe3d && !modal)
-                throw NumericalError(std::to_string(r.points - r.certified_points) +
-                                     " speeds failed the Sturm count (a root in the band is missing): raise --basis-factor");
-            ctx.warn(std::to_string(r.points - r.certified_points) + " points could not be certified by the Sturm count");
-        }
+        cli::check_campbell_roots(ctx, r, a.flag("keep-uncertified"));
+        cli::check_campbell_sturm(ctx, r, models::stiffening(m), a.flag("no-sturm"), fe3d && !modal);
         if (a.flag("table")) {
             ctx.write_text(analysis::table1_tsv(r, std::get<models::AxiMatrices>(m).M));
         } else if (a.flag("harmonic-content")) {

@@ -2,24 +2,33 @@
 // `modes --backend slepc` (which execs `eulerwheel-slepc modes ARGS...`), one process per
 // MPI rank. Rank 0 reads the container and writes the result; every rank assembles its
 // rows of K and M from the mesh (lib/distributed). docs/distributed.md.
+#include "analysis/campbell_fe3d.hpp"
 #include "analysis/modes_fe3d.hpp"
 #include "analysis/verbs.hpp"
 #include "cli/backend.hpp"
+#include "cli/burst_check.hpp"
+#include "cli/campbell_checks.hpp"
+#include "cli/ranges.hpp"
 #include "cli/huge_pages.hpp"
 #include "cli/tool.hpp"
 #include "core/errors.hpp"
 #include "core/progress.hpp"
 #include "core/units.hpp"
 #include "distributed/assembly_petsc.hpp"
+#include "distributed/gyro_petsc.hpp"
 #include "distributed/modes_slepc.hpp"
 #include "distributed/rank0_job.hpp"
 #include "io/container.hpp"
 #include "models/assembly_fe3d.hpp"
 #include "models/model.hpp"
+#include "models/rotating_frame_fe3d.hpp"
+#include "solve/gyro_qep.hpp"
 #include "solve/memory_estimates.hpp"
 
 #include <slepcsys.h>
 
+#include <algorithm>
+#include <chrono>
 #include <cstdio>
 #include <cstring>
 #include <string>
@@ -139,21 +148,208 @@ int modes_worker() {
     }
 }
 
+cli::Spec campbell_spec() {
+    cli::Spec spec;
+    spec.name = "campbell";
+    spec.purpose = "rotating frequencies of Model 1 over speed (Campbell diagram), distributed (PETSc/SLEPc)";
+    spec.synopsis =
+        "mpirun -np N campbell --backend slepc [-i MATRICES] (--speed A:B:STEP | --omega A:B:STEP) [--fmax HZ] [--tsv] "
+        "[-o FILE]";
+    spec.description =
+        "  The SLEPc backend of `campbell` (fe3d matrices only): the serial reduced-basis method with its\n"
+        "  sparse work distributed. Rank 0 reads the container and sends each rank its rows of K, Ks, G\n"
+        "  and M (of the rotating frame's C and Kg - Mj with --frame rotating); the non-rotating basis\n"
+        "  (modes up to --basis-factor x fmax) by spectrum slicing, the modal-truncation and residual-\n"
+        "  correction vectors by parallel MUMPS solves, every root checked on the full distributed model,\n"
+        "  and each speed certified by the global MUMPS inertia of P(omega_max)'s real 2n x 2n embedding.\n"
+        "  Rank 0 labels the roots and writes the same 'campbell' container (or --tsv table) as the serial\n"
+        "  solver. Speeds one after another, each on every rank. docs/distributed.md.";
+    spec.options = {
+        {"speed", 0, "A:B:STEP", "vehicle speeds [km/h]", ""},
+        {"omega", 0, "A:B:STEP", "wheel angular speeds [rad/s] instead of --speed", ""},
+        {"radius", 0, "M", "rolling radius for km/h -> rad/s [m]", "R0 of the mesh", cli::Range{1e-3, 100.0}},
+        {"fmax", 0, "HZ", "highest frequency of interest", "5000", cli::Range{1.0, 1e6}},
+        {"frame", 0, "fixed|rotating", "frame of the frequencies", "fixed"},
+        {"tsv", 0, "", "print the table of roots instead of the container", ""},
+        {"basis-factor", 0, "X", "reduced basis: modes up to X * fmax", "2", cli::Range{1.2, 10.0}},
+        {"no-sturm", 0, "", "skip the inertia certification of each speed", ""},
+        {"no-vectors", 0, "", "leave the mode shapes out of the container", ""},
+        {"keep-uncertified", 0, "", "write roots whose error bound exceeds 1 % of their frequency (with a warning)", ""},
+        cli::backend_option(),
+    };
+    for (cli::Option& o : cli::burst_options()) spec.options.push_back(std::move(o));
+    spec.examples = {
+        {"profile2mesh --size 40 | extrude3d --sectors 24 | assemble --model fe3d | campbell --backend slepc --speed 300 "
+         "--fmax 2000 --tsv",
+         "one rank (mpirun -np 2 ... for two)"},
+    };
+    return spec;
+}
+
+// What every rank needs of the solve: the options (the matrices' rows follow the job).
+io::MatFile campbell_job(Eigen::Index n, const solve::SolidGyroOptions& opt, bool ks_symmetric) {
+    io::MatFile job;
+    job.set("n", io::scalar_value(static_cast<double>(n)));
+    job.set("omega_max", io::scalar_value(opt.omega_max));
+    job.set("basis_factor", io::scalar_value(opt.basis_factor));
+    job.set("rel_tol", io::scalar_value(opt.rel_tol));
+    job.set("sturm", io::scalar_value(opt.sturm ? 1.0 : 0.0));
+    job.set("ks_symmetric", io::scalar_value(ks_symmetric ? 1.0 : 0.0));
+    return job;
+}
+
+// Rank 0 announces each speed before its collective solve, and a negative one at the end.
+void announce_speed(double Omega) { MPI_Bcast(&Omega, 1, MPI_DOUBLE, 0, PETSC_COMM_WORLD); }
+
+// Rank 0 of campbell. `job_sent` once the workers have the job; `workers_waiting` while they
+// wait for the next speed (rank 0 then owes them the end of the sweep, whatever happens).
+int campbell_rank0(int argc, char** argv, bool& job_sent, bool& workers_waiting) {
+    const cli::Spec spec = campbell_spec();
+    return cli::run(argc, argv, spec, [&](cli::Context& ctx) {
+        const auto& a = ctx.args();
+        if (a.given("speed") && a.given("omega")) throw UsageError("give --speed or --omega, not both");
+        if (a.given("omega") && a.given("radius")) throw UsageError("--radius only applies to --speed");
+        if (!a.given("speed") && !a.given("omega")) throw UsageError("fe3d: give --speed or --omega");
+        const double fmax = a.real("fmax");
+        const std::string frame = a.choice("frame", {"fixed", "rotating"});
+        const std::vector<double> speeds = a.given("omega") ? cli::parse_real_range(a.str("omega"), "omega")
+                                                            : cli::parse_real_range(a.str("speed"), "speed");
+        for (double v : speeds)
+            if (v < 0) throw UsageError("speeds must be >= 0 (the sense of rotation is fixed: +z)");
+        if (!a.flag("tsv")) ctx.check_container_output();
+        io::MatFile in = ctx.read_container();
+        const double matrices = solve::container_bytes(in);
+        ctx.memory_budget().require({{"matrices read", matrices}, {"their copy", matrices}},
+                                    "use a coarser mesh (--size, --sectors)");
+        const models::Model model = models::model_of(in, {models::Model::Fe3d}, ctx.input_name());
+        analysis::CampbellSpec cs;
+        cs.fmax_hz = fmax;
+        cs.frame = frame == "fixed" ? analysis::Frame::Fixed : analysis::Frame::Rotating;
+        cs.threads = ctx.threads();
+        cs.basis_factor = a.given("basis-factor") ? a.real("basis-factor") : 2.0;
+        cs.keep_vectors = !a.flag("no-vectors") && !a.flag("tsv");
+        cs.rel_tol = 1e-6;
+        models::Matrices mm = models::read_matrices(in, model);
+        const double R0 = models::rolling_radius(mm);
+        io::MatFile out = io::make_container("campbell", analysis::campbell_units(model), ctx.provenance(), &in);
+        in = io::MatFile();
+        const double R = a.given("radius") ? a.real("radius") : R0;
+        if (!a.given("omega") && !(R > 0)) throw DataError("the mesh has no rolling radius R0; give --radius or --omega");
+        for (double v : speeds) {
+            const double Omega = a.given("omega") ? v : v * units::kmh_to_ms / R;
+            cs.Omega.push_back(Omega);
+            cs.speed_kmh.push_back(Omega * R / units::kmh_to_ms);
+        }
+        cli::refuse_past_burst(a, mm, *std::max_element(cs.Omega.begin(), cs.Omega.end()), R);
+        auto& m = std::get<models::Fe3dMatrices>(mm);
+        models::require_frame(m.asymmetry, frame, "campbell");
+        // The eigenproblem's matrices as the serial campbell_solid takes them.
+        const bool rot = cs.frame == analysis::Frame::Rotating;
+        models::RotatingFrameFe3d rf;
+        if (rot) rf = models::rotating_frame(m);
+        io::SparseReal& Ks = rot ? rf.Ks : m.Ks;
+        io::SparseReal& G = rot ? rf.C : m.G;
+        solve::SolidGyroOptions opt;
+        opt.omega_max = units::hz_to_rad(fmax);
+        opt.basis_factor = cs.basis_factor;
+        opt.rel_tol = cs.rel_tol;
+        opt.sturm = !a.flag("no-sturm");
+        const bool ks_symmetric = solve::is_symmetric(Ks);
+        const Eigen::Index n = m.M.rows();
+        distributed::send_job(PETSC_COMM_WORLD, campbell_job(n, opt, ks_symmetric));
+        job_sent = true;
+        distributed::DistributedGyroMatrices dm;
+        {
+            Progress p("campbell: rows of K, Ks, G, M to the ranks (" + std::to_string(n) + " DOF)");
+            dm.K = distributed::scatter_rows(PETSC_COMM_WORLD, &m.K, n);
+            dm.Ks = distributed::scatter_rows(PETSC_COMM_WORLD, &Ks, n);
+            dm.G = distributed::scatter_rows(PETSC_COMM_WORLD, &G, n);
+            dm.M = distributed::scatter_rows(PETSC_COMM_WORLD, &m.M, n);
+        }
+        // Rank 0 keeps M (the shapes' normalisation, mirror parity, the output) and the mesh.
+        for (io::SparseReal* A : {&m.K, &m.G, &m.B1, &m.B2, &m.Kg, &m.Ks, &rf.C, &rf.Ks}) *A = io::SparseReal();
+        const auto t0 = std::chrono::steady_clock::now();
+        Progress basis("campbell: non-rotating basis (SLEPc spectrum slicing, MUMPS)");
+        const distributed::DistributedGyroSolver solver(PETSC_COMM_WORLD, dm, opt, ks_symmetric, &m.M);
+        basis.finish();
+        dm = {};
+        workers_waiting = true;
+        const analysis::CampbellResult r =
+            analysis::campbell_solid_sweep(m, cs, solver.basis_size(), 1, [&](double Omega) {
+                announce_speed(Omega);
+                workers_waiting = false;  // a failure in the solve is every rank's
+                solve::SolidGyroSolution g = solver.solve(Omega);
+                workers_waiting = true;
+                char msg[160];
+                std::snprintf(msg, sizeof msg, "Omega %.9g rad/s: Sturm count %d, roots found %d (both signs), basis %lld",
+                              Omega, g.sturm_count, g.found_count,
+                              static_cast<long long>(solver.basis_size() + g.enriched));
+                ctx.detail(msg);
+                return g;
+            });
+        announce_speed(-1);
+        workers_waiting = false;
+        const double dt = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+        ctx.detail(analysis::campbell_summary(r, mm, cs, dt));
+        cli::check_campbell_roots(ctx, r, a.flag("keep-uncertified"));
+        cli::check_campbell_sturm(ctx, r, models::stiffening(mm), a.flag("no-sturm"), true);
+        if (a.flag("tsv")) {
+            ctx.write_text(analysis::campbell_tsv(r));
+            return;
+        }
+        analysis::put_campbell_of(out, r, mm, cs.coupling_tol);
+        ctx.write_container(out);
+    });
+}
+
+// The other ranks of campbell: the job, their rows, the basis, then each speed rank 0
+// announces.
+int campbell_worker() {
+    int code = 0;
+    try {
+        std::optional<io::MatFile> job = distributed::receive_job(PETSC_COMM_WORLD, code);
+        if (!job) return code;
+        const auto n = static_cast<Eigen::Index>(job->scalar("n"));
+        solve::SolidGyroOptions opt;
+        opt.omega_max = job->scalar("omega_max");
+        opt.basis_factor = job->scalar("basis_factor");
+        opt.rel_tol = job->scalar("rel_tol");
+        opt.sturm = job->scalar("sturm") != 0;
+        distributed::DistributedGyroMatrices dm;
+        dm.K = distributed::scatter_rows(PETSC_COMM_WORLD, nullptr, n);
+        dm.Ks = distributed::scatter_rows(PETSC_COMM_WORLD, nullptr, n);
+        dm.G = distributed::scatter_rows(PETSC_COMM_WORLD, nullptr, n);
+        dm.M = distributed::scatter_rows(PETSC_COMM_WORLD, nullptr, n);
+        const distributed::DistributedGyroSolver solver(PETSC_COMM_WORLD, dm, opt, job->scalar("ks_symmetric") != 0,
+                                                        nullptr);
+        dm = {};
+        for (;;) {
+            double Omega = -1;
+            MPI_Bcast(&Omega, 1, MPI_DOUBLE, 0, PETSC_COMM_WORLD);
+            if (Omega < 0) return 0;
+            solver.solve(Omega);
+        }
+    } catch (...) {
+        return exit_code_of(std::current_exception());
+    }
+}
+
 // Without a verb: the executable's own --help and --version (help_examples), else a usage error.
 int dispatcher(int argc, char** argv) {
     cli::Spec spec;
     spec.name = "eulerwheel-slepc";
-    spec.purpose = "the distributed (PETSc/SLEPc, MPI) backend of Model 1, run by `modes --backend slepc`";
+    spec.purpose = "the distributed (PETSc/SLEPc, MPI) backend of Model 1, run by `modes|campbell --backend slepc`";
     spec.synopsis = "mpirun -np N modes --backend slepc ARGS...   (runs: eulerwheel-slepc modes ARGS...)";
     spec.description =
         "  One process per MPI rank: rank 0 reads the container and writes the result, every rank\n"
-        "  assembles its rows of K and M and takes part in the solve. Verbs: modes (see\n"
-        "  `eulerwheel-slepc modes --help`). PETSc options from PETSC_OPTIONS. docs/distributed.md.";
+        "  holds its rows of the matrices and takes part in the solve. Verbs: modes, campbell (see\n"
+        "  `eulerwheel-slepc modes --help`, `eulerwheel-slepc campbell --help`). PETSc options from\n"
+        "  PETSC_OPTIONS. docs/distributed.md.";
     spec.reads_input = false;
     spec.max_positional = 100;
     spec.examples = {{"eulerwheel-slepc modes --help", "the options of the distributed modes"}};
     return cli::run(argc, argv, spec, [](cli::Context&) {
-        throw UsageError("give the verb: eulerwheel-slepc modes ARGS... (or run modes --backend slepc)");
+        throw UsageError("give the verb: eulerwheel-slepc modes|campbell ARGS... (or run modes --backend slepc)");
     });
 }
 
@@ -170,17 +366,21 @@ int main(int argc, char** argv) {
     // The huge-pages restart (cli/huge_pages.hpp) here, with the whole command line and
     // before MPI starts; cli::run's own call then finds it done.
     cli::restart_with_huge_pages(argv);
-    if (argc < 2 || std::strcmp(argv[1], "modes") != 0) return dispatcher(argc, argv);
+    const bool modes = argc >= 2 && !std::strcmp(argv[1], "modes"), campbell = argc >= 2 && !std::strcmp(argv[1], "campbell");
+    if (!modes && !campbell) return dispatcher(argc, argv);
+    bool job_sent = false, workers_waiting = false;
+    const auto rank0 = [&] {
+        return modes ? modes_rank0(argc - 1, argv + 1, job_sent)
+                     : campbell_rank0(argc - 1, argv + 1, job_sent, workers_waiting);
+    };
     // --help and --version need no MPI (nor mpirun, nor its settings as root).
-    if (asks_help(argc - 1, argv + 1)) {
-        bool unused = false;
-        return modes_rank0(argc - 1, argv + 1, unused);
-    }
+    if (asks_help(argc - 1, argv + 1)) return rank0();
     // PETSc's options from PETSC_OPTIONS only: the command line is the tool's.
     if (SlepcInitialize(nullptr, nullptr, nullptr, nullptr) != 0) {
         std::fprintf(stderr,
-                     "modes: error: cannot start MPI/PETSc/SLEPc (as root, OpenMPI needs "
-                     "OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1)\n");
+                     "%s: error: cannot start MPI/PETSc/SLEPc (as root, OpenMPI needs "
+                     "OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1)\n",
+                     argv[1]);
         return 1;
     }
     PetscPushErrorHandler(PetscReturnErrorHandler, nullptr);
@@ -188,12 +388,12 @@ int main(int argc, char** argv) {
     MPI_Comm_rank(PETSC_COMM_WORLD, &rank);
     int code = 0;
     if (rank == 0) {
-        bool job_sent = false;
-        code = modes_rank0(argc - 1, argv + 1, job_sent);
+        code = rank0();
         if (!job_sent) distributed::send_stop(PETSC_COMM_WORLD, code);
+        if (workers_waiting) announce_speed(-1);  // rank 0 failed between two speeds
     } else {
         // Progress lines and messages are rank 0's (Progress stays off: no cli::run here).
-        code = modes_worker();
+        code = modes ? modes_worker() : campbell_worker();
     }
     SlepcFinalize();
     return code;
