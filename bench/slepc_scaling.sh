@@ -52,9 +52,11 @@ done
 fi
 if [ -n "${CAMPBELL_SECTORS:-}" ]; then
 cfmax=${CAMPBELL_FMAX:-2000}
-# roots FILE: omega and error bound [rad/s] of each root, one line each.
+# roots FILE: omega and error bound [Hz] of each root at a frequency, one line each (the
+# rigid roots at zero aside: which of the null space's motions is reported is round-off).
 roots() {
-    paste <("$bin/matinfo" --dump --var root_omega "$1" | tail -n +3) <("$bin/matinfo" --dump --var root_error_hz "$1" | tail -n +3)
+    paste <("$bin/matinfo" --dump --var root_omega "$1" | tail -n +3) <("$bin/matinfo" --dump --var root_error_hz "$1" | tail -n +3) |
+        awk '$1 != 0'
 }
 worst() {
     paste <(roots "$1") <(roots "$2") | awk '{ w = $1 < 0 ? -$1 : $1; if (w == 0) next; e = 6.283185307179586 * ($2 > $4 ? $2 : $4)

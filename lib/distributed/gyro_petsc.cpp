@@ -263,7 +263,8 @@ struct DistributedGyroSolver::Impl {
         const int local = static_cast<int>(2 * x.size());
         std::vector<int> counts(static_cast<size_t>(ranks)), at(static_cast<size_t>(ranks) + 1, 0);
         MPI_Gather(&local, 1, MPI_INT, counts.data(), 1, MPI_INT, 0, comm);
-        for (int q = 0; q < ranks; ++q) at[static_cast<size_t>(q) + 1] = at[static_cast<size_t>(q)] + counts[static_cast<size_t>(q)];
+        for (int q = 0; q < ranks; ++q)
+            at[static_cast<size_t>(q) + 1] = at[static_cast<size_t>(q)] + counts[static_cast<size_t>(q)];
         Eigen::VectorXcd all;
         if (rank == 0) all.resize(n);
         MPI_Gatherv(x.data(), local, MPI_DOUBLE, rank == 0 ? all.data() : nullptr, counts.data(), at.data(), MPI_DOUBLE, 0,
@@ -316,9 +317,9 @@ struct DistributedGyroSolver::Impl {
             }
         }
         Mat E = nullptr;
-        petsc_check(MatCreateMPIAIJWithArrays(comm, 2 * nloc, 2 * nloc, 2 * n, 2 * n, rows.data(), cols.data(), vals.data(),
-                                              &E),
-                    "the Hermitian embedding of P");
+        petsc_check(
+            MatCreateMPIAIJWithArrays(comm, 2 * nloc, 2 * nloc, 2 * n, 2 * n, rows.data(), cols.data(), vals.data(), &E),
+            "the Hermitian embedding of P");
         cols = {};
         vals = {};
         petsc_check(MatSetOption(E, MAT_SYMMETRIC, PETSC_TRUE), "MatSetOption");
@@ -340,8 +341,7 @@ struct DistributedGyroSolver::Impl {
 };
 
 DistributedGyroSolver::DistributedGyroSolver(MPI_Comm comm, const DistributedGyroMatrices& m,
-                                             const solve::SolidGyroOptions& opt, bool ks_symmetric,
-                                             const io::SparseReal* M0)
+                                             const solve::SolidGyroOptions& opt, bool ks_symmetric, const io::SparseReal* M0)
     : impl_(std::make_unique<Impl>()) {
     Impl& s = *impl_;
     s.comm = comm;

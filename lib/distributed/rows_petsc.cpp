@@ -63,8 +63,8 @@ LocalRows scatter_rows(MPI_Comm comm, const io::SparseReal* A, Eigen::Index n) {
     receive_all(comm, outer.data(), outer.size(), MPI_INT);
     receive_all(comm, inner.data(), inner.size(), MPI_INT);
     receive_all(comm, values.data(), values.size(), MPI_DOUBLE);
-    out.A = Eigen::Map<const RowMajor>(r1 - r0, n, static_cast<Eigen::Index>(nnz), outer.data(), inner.data(),
-                                       values.data());
+    out.A =
+        Eigen::Map<const RowMajor>(r1 - r0, n, static_cast<Eigen::Index>(nnz), outer.data(), inner.data(), values.data());
     return out;
 }
 

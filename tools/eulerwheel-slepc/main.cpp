@@ -274,19 +274,17 @@ int campbell_rank0(int argc, char** argv, bool& job_sent, bool& workers_waiting)
         basis.finish();
         dm = {};
         workers_waiting = true;
-        const analysis::CampbellResult r =
-            analysis::campbell_solid_sweep(m, cs, solver.basis_size(), 1, [&](double Omega) {
-                announce_speed(Omega);
-                workers_waiting = false;  // a failure in the solve is every rank's
-                solve::SolidGyroSolution g = solver.solve(Omega);
-                workers_waiting = true;
-                char msg[160];
-                std::snprintf(msg, sizeof msg, "Omega %.9g rad/s: Sturm count %d, roots found %d (both signs), basis %lld",
-                              Omega, g.sturm_count, g.found_count,
-                              static_cast<long long>(solver.basis_size() + g.enriched));
-                ctx.detail(msg);
-                return g;
-            });
+        const analysis::CampbellResult r = analysis::campbell_solid_sweep(m, cs, solver.basis_size(), 1, [&](double Omega) {
+            announce_speed(Omega);
+            workers_waiting = false;  // a failure in the solve is every rank's
+            solve::SolidGyroSolution g = solver.solve(Omega);
+            workers_waiting = true;
+            char msg[160];
+            std::snprintf(msg, sizeof msg, "Omega %.9g rad/s: Sturm count %d, roots found %d (both signs), basis %lld",
+                          Omega, g.sturm_count, g.found_count, static_cast<long long>(solver.basis_size() + g.enriched));
+            ctx.detail(msg);
+            return g;
+        });
         announce_speed(-1);
         workers_waiting = false;
         const double dt = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
@@ -366,7 +364,8 @@ int main(int argc, char** argv) {
     // The huge-pages restart (cli/huge_pages.hpp) here, with the whole command line and
     // before MPI starts; cli::run's own call then finds it done.
     cli::restart_with_huge_pages(argv);
-    const bool modes = argc >= 2 && !std::strcmp(argv[1], "modes"), campbell = argc >= 2 && !std::strcmp(argv[1], "campbell");
+    const bool modes = argc >= 2 && !std::strcmp(argv[1], "modes"),
+               campbell = argc >= 2 && !std::strcmp(argv[1], "campbell");
     if (!modes && !campbell) return dispatcher(argc, argv);
     bool job_sent = false, workers_waiting = false;
     const auto rank0 = [&] {
