@@ -1,5 +1,5 @@
 #!/bin/bash
-# The imperfect-wheel study (Makefile.examples `imperfect`, docs/rotating-frame.md §8) on
+# The imperfect-wheel study (Makefile.examples `imperfect`, docs/rotating-frame.md §7) on
 # narrow speed windows, its physics asserted from imperfect.tsv:
 #  (a) the perfect wheel: the h = 2 / h' = 5 backward waves cross exactly in the fixed frame
 #      (mactrack: a symmetric crossing, the gap round-off) and in the rotating frame seen from
@@ -11,7 +11,8 @@
 #  (c) the perfect wheel on the track: the crossing veers, the gap linear in the contact
 #      stiffness (first order: doubling it doubles the gap).
 . "$(dirname "$0")/lib.sh"
-require profile2mesh extrude3d assemble modes campbell mactrack make
+require profile2mesh extrude3d assemble modes campbell mactrack
+command -v make > /dev/null || { echo "FAIL: no make"; exit 1; }
 : "${EW_SRC:?EW_SRC must name the source root}"
 
 make -f "$EW_SRC/Makefile.examples" R=r SHARE="$EW_SRC/share/eulerwheel" IMP_BASIS_FMAX=12000 \

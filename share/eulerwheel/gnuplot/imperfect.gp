@@ -1,4 +1,4 @@
-# The imperfect-wheel study (Makefile.examples `imperfect`, docs/rotating-frame.md §8), four
+# The imperfect-wheel study (Makefile.examples `imperfect`, docs/rotating-frame.md §7), four
 # panels from the pair tables of share/eulerwheel/scripts/imperfect.awk (speed_kmh omega_rad_s
 # f_a f_b lo hi) in dir:
 #   (a) imperfect-pair-fixed.tsv: the perfect wheel's two waves in the fixed frame (a crossing);

@@ -1,5 +1,5 @@
 # The two branches of the imperfect-wheel study (Makefile.examples `imperfect`,
-# docs/rotating-frame.md §8) from `campbell --tsv` tables, and what is measured on them.
+# docs/rotating-frame.md §7) from `campbell --tsv` tables, and what is measured on them.
 #   what=pair  a=H:NC:FAMILY b=H:NC:FAMILY dir=forward|backward [seen=fixed]  CAMPBELL.tsv
 #       per speed, the two roots of those labels and direction: speed_kmh omega_rad_s f_a f_b lo hi
 #       (f_a, f_b by label; lo, hi the two sorted, what a veering is measured on). seen=fixed:
