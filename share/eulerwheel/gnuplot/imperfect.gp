@@ -33,7 +33,8 @@ set ylabel "frequency [Hz]"
 plot for [i = 1:words(wheels)] f(word(wheels, i) . "-veer") skip 1 using 1:5 with lines lw 2 lc i title word(wheels, i), \
      for [i = 1:words(wheels)] f(word(wheels, i) . "-veer") skip 1 using 1:6 with lines lw 2 lc i notitle
 set title "(c) perfect wheel on the track (rigid rail): the crossing veers"
-set xrange [*:*]
+stats f("track-" . word(contacts, 1)) skip 1 using 1 nooutput
+set xrange [STATS_min:STATS_max]
 plot f("fixed") skip 1 using 1:3 with lines lw 1 dt 2 lc rgb "#808080" title "free", \
      "" skip 1 using 1:4 with lines lw 1 dt 2 lc rgb "#808080" notitle, \
      for [i = 1:words(contacts)] f("track-" . word(contacts, i)) skip 1 using 1:5 with lines lw 2 lc i title word(contacts, i) . " N/m", \
