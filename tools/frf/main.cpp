@@ -8,6 +8,7 @@
 #include "io/container.hpp"
 #include "mesh/section_mesh.hpp"
 #include "response/frf.hpp"
+#include "response/frf_rotating.hpp"
 #include "solve/memory_estimates.hpp"
 
 #include <chrono>
@@ -92,6 +93,12 @@ int main(int argc, char** argv) {
         {"residual", 0, "FE3D",
          "Model 2: the fe3d matrices of its basis, to add the static flexibility of the modes above it", ""},
         {"tsv", 0, "", "print the table instead of the container", ""},
+        {"frame", 0, "F",
+         "fixed | rotating (fe3d: Hill's method on the rotating-frame model, for a wheel whose asymmetry turns "
+         "with it; docs/rotating-frame.md §7)",
+         "fixed"},
+        {"sidebands", 0, "P", "--frame rotating: also the responses at w +- Omega .. w +- P Omega", "0",
+         cli::Range{0, 1000}},
     };
     for (cli::Option& o : cli::burst_options()) spec.options.push_back(std::move(o));
     spec.examples = {
@@ -138,6 +145,10 @@ int main(int argc, char** argv) {
         for (const char* o : {"point", "force-point"})  // checked before the input is read
             if (a.given(o) && a.str(o) != "contact" && a.str(o) != "contact2") cli::parse_point_zrt(a.str(o), o);
         fs.threads = ctx.threads();
+        const bool rotating = a.choice("frame", {"fixed", "rotating"}) == "rotating";
+        if (a.given("sidebands") && !rotating)
+            throw UsageError(
+                "--sidebands applies to --frame rotating (the fixed-frame receptance of a wheel of revolution has none)");
 
         if (!a.flag("tsv")) ctx.check_container_output();
         io::MatFile in = ctx.read_container();
@@ -150,9 +161,11 @@ int main(int argc, char** argv) {
         ctx.memory_budget().require({{"matrices read", matrices}, {"their copy", matrices}}, advice);
         const MemoryBudget::Hold held = ctx.memory_budget().hold(2 * matrices, "matrices and their copy");
         const bool axi = kind == "axi-matrices";
+        if (rotating && kind != "fe3d-matrices")
+            throw UsageError("--frame rotating applies to fe3d matrices (Model 1) only, not to " + kind);
         if (a.given("residual") && kind != "modal-matrices")
             throw UsageError("--residual applies to modal matrices (Model 2) only");
-        if (!axi && (a.given("basis-fmax") || a.given("harmonics")))
+        if (!axi && (a.given("harmonics") || (a.given("basis-fmax") && !rotating)))
             throw UsageError("--basis-fmax and --harmonics apply to axi matrices (Model 3) only");
         if (kind == "modal-matrices" && fs.method == response::FrfMethod::Direct)
             throw UsageError("--method direct: Model 2 is its modal equations, solved as they are (omit --method)");
@@ -170,6 +183,7 @@ int main(int argc, char** argv) {
         };
         const auto t0 = std::chrono::steady_clock::now();
         response::FrfResult r;
+        std::optional<response::HillFrf> hill;
         if (axi) {
             const models::AxiMatrices m = models::get_axi_matrices(in);
             speed(m.mesh.R0, m.mesh, m.material.rho);
@@ -186,6 +200,12 @@ int main(int argc, char** argv) {
             } else {
                 r = response::frf_modal(m, fs);
             }
+        } else if (rotating) {
+            if (a.given("basis-fmax")) fs.basis_fmax_hz = a.real("basis-fmax", 1.0, 1e7);
+            const models::Fe3dMatrices m = models::get_fe3d_matrices(in);
+            speed(m.mesh.R0, m.mesh.section, m.material.rho);
+            hill = response::frf_rotating(m, fs, static_cast<int>(a.integer("sidebands")));
+            r = hill->direct;
         } else {
             if (!a.given("method")) fs.method = response::FrfMethod::Direct;
             const models::Fe3dMatrices m = models::get_fe3d_matrices(in);
@@ -211,12 +231,13 @@ int main(int argc, char** argv) {
         ctx.detail("response point: " + mesh::describe(r.response_point));
         if (fs.force_point) ctx.detail("force point: " + mesh::describe(r.force_point));
         if (a.flag("tsv")) {
-            ctx.write_text(response::frf_tsv(r));
+            ctx.write_text(hill ? response::frf_rotating_tsv(*hill) : response::frf_tsv(r));
             return;
         }
         io::MatFile out = io::make_container(
             "frf", std::string("SI: Hz, rad/s, km/h; H in ") + response::unit_of(r.quantity), ctx.provenance(), &in);
-        response::put_frf(out, r);
+        if (hill) response::put_frf_rotating(out, *hill);
+        else response::put_frf(out, r);
         ctx.write_container(out);
     });
 }
