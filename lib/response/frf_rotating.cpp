@@ -13,6 +13,7 @@
 #include "solve/sparse_cholesky.hpp"
 #include "solve/sym_modes.hpp"
 
+#include <Eigen/Eigenvalues>
 #include <Eigen/UmfPackSupport>
 #include <algorithm>
 #include <cmath>
@@ -113,6 +114,59 @@ Eigen::MatrixXd hill_ring_loads(const HillRing& ring, Eigen::Index n) {
         E.block(3 * static_cast<Eigen::Index>(ring.nodes[a]), 3 * static_cast<Eigen::Index>(a), 3, 3) =
             hill_dirs(ring.beta[a]);
     return E;
+}
+
+using RowMajorC = Eigen::Matrix<Cplx, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>;
+
+// D(nu) = A0 + nu A1 - nu^2 I of the reduced model through the Hessenberg form of its
+// linearisation, scaled by nu0 so that both blocks are of one size:
+//     (L - nu I) [x; nu x / nu0] = [0; b / nu0],   L = [[0, nu0 I], [A0 / nu0, A1]] = Q H Q^H,
+// so that D(nu)^{-1} b = Q_top (H - nu I)^{-1} Q_bot^H b / nu0 costs O(m^2) a frequency
+// (a Hessenberg system) instead of a dense LU's O(m^3); a unitary reduction, stable also
+// where L is defective (the rigid translations' double root at +-Omega).
+struct HillPencil {
+    RowMajorC H;
+    std::vector<Eigen::MatrixXcd> load, read;  // Q_bot^H g_s / nu0 and Q_top^H r_s, 2m x 3
+};
+
+HillPencil hill_pencil(const Eigen::MatrixXcd& A0, const Eigen::MatrixXcd& A1, double nu0,
+                       const std::vector<Eigen::MatrixXcd>& gf, const std::vector<Eigen::MatrixXcd>& gr) {
+    const Eigen::Index m = A0.rows();
+    Eigen::MatrixXcd L = Eigen::MatrixXcd::Zero(2 * m, 2 * m);
+    L.topRightCorner(m, m).diagonal().setConstant(nu0);
+    L.bottomLeftCorner(m, m) = A0 / nu0;
+    L.bottomRightCorner(m, m) = A1;
+    const Eigen::HessenbergDecomposition<Eigen::MatrixXcd> hd(L);
+    HillPencil p;
+    p.H = hd.matrixH();
+    const Eigen::MatrixXcd Q = hd.matrixQ();
+    for (const Eigen::MatrixXcd& g : gf) p.load.push_back(Q.bottomRows(m).adjoint() * g / nu0);
+    for (const Eigen::MatrixXcd& r : gr) p.read.push_back(Q.topRows(m).adjoint() * r);
+    return p;
+}
+
+// (H - nu I)^{-1} B for upper Hessenberg H: elimination with partial pivoting between
+// adjacent rows, then back-substitution. A singular system gives non-finite entries
+// (check_finite names the frequency).
+Eigen::MatrixXcd hill_hessenberg_solve(const RowMajorC& H, double nu, Eigen::MatrixXcd B) {
+    const Eigen::Index n = H.rows();
+    RowMajorC A = H;
+    A.diagonal().array() -= nu;
+    for (Eigen::Index k = 0; k + 1 < n; ++k) {
+        if (std::abs(A(k + 1, k)) > std::abs(A(k, k))) {
+            A.row(k).tail(n - k).swap(A.row(k + 1).tail(n - k));
+            B.row(k).swap(B.row(k + 1));
+        }
+        if (A(k + 1, k) == Cplx(0)) continue;
+        const Cplx l = A(k + 1, k) / A(k, k);
+        A.row(k + 1).tail(n - k - 1) -= l * A.row(k).tail(n - k - 1);
+        B.row(k + 1) -= l * B.row(k);
+    }
+    for (Eigen::Index k = n - 1; k >= 0; --k) {
+        if (k + 1 < n) B.row(k) -= A.row(k).tail(n - k - 1) * B.bottomRows(n - k - 1);
+        B.row(k) /= A(k, k);
+    }
+    return B;
 }
 
 }  // namespace
@@ -264,7 +318,6 @@ HillFrf frf_rotating(const models::Fe3dMatrices& m, const FrfSpec& spec, int sid
         Ksr = (0.5 * (Ksr + Ksr.transpose())).eval();
         const Eigen::MatrixXd K0r = Eigen::MatrixXd(psi.w2.asDiagonal()) + Omega * Omega * Ksr;
         r.basis_size = static_cast<int>(mb);
-        basis.step();
         auto loads = [&](const HillRing& ring) {
             const std::vector<Eigen::MatrixXd> rows = hill_rows(ring, X);
             std::vector<Eigen::MatrixXcd> g;
@@ -272,32 +325,53 @@ HillFrf frf_rotating(const models::Fe3dMatrices& m, const FrfSpec& spec, int sid
             return g;
         };
         const std::vector<Eigen::MatrixXcd> gf = loads(fr), gr = spec.force_point ? loads(rr) : gf;
+        // One pencil per damping sign (hysteretic: K (1 + i eta sgn nu)); viscous and none
+        // are polynomial in nu, one pencil for all.
+        const Eigen::MatrixXcd A1 = Cplx(0, 2.0 * Omega) * Cr.cast<Cplx>() +
+                                    (spec.damping.kind == DampingKind::Viscous
+                                         ? Eigen::MatrixXcd(Cplx(0, spec.damping.beta) * psi.w2.cast<Cplx>().asDiagonal())
+                                         : Eigen::MatrixXcd::Zero(mb, mb));
+        const bool signed_damping = spec.damping.kind == DampingKind::Hysteretic;
+        const double nu0 = std::max(nu_max, 1.0);
+        std::vector<HillPencil> pencil;
+        for (int sign : signed_damping ? std::vector<int>{1, -1} : std::vector<int>{0}) {
+            Eigen::MatrixXcd A0 = K0r.cast<Cplx>();
+            if (sign != 0) A0.diagonal() += Cplx(0, sign * spec.damping.eta) * psi.w2.cast<Cplx>();
+            pencil.push_back(hill_pencil(A0, A1, nu0, gf, gr));
+        }
+        basis.step();
         Progress progress("frf: frequencies (reduced rotating-frame system, every load harmonic)", static_cast<long>(N));
         parallel_for(static_cast<int>(N), spec.threads, [&](int kk, int) {
             const Eigen::Index k = kk;
             const double w = units::hz_to_rad(freqs[static_cast<size_t>(k)]);
-            Eigen::PartialPivLU<Eigen::MatrixXcd> lu;
-            double nu_lu = std::numeric_limits<double>::quiet_NaN();
-            for (int s = -fr.smax(); s <= fr.smax(); ++s) {
-                const double nu = w + s * Omega;
-                if (nu != nu_lu) {  // at rest every harmonic is at w: one factorisation
-                    Eigen::MatrixXcd D = K0r.cast<Cplx>() + Cplx(0, 2.0 * nu * Omega) * Cr.cast<Cplx>();
-                    const double g = spec.damping.factor(nu);
-                    D.diagonal() += Cplx(0, g) * psi.w2.cast<Cplx>();
-                    D.diagonal().array() -= nu * nu;
-                    lu.compute(D);
-                    nu_lu = nu;
+            const int S = fr.smax();
+            if (Omega == 0) {  // every harmonic at w: one system, all loads at once
+                const HillPencil& pc = pencil.front();
+                Eigen::MatrixXcd B(2 * mb, 3 * (2 * S + 1));
+                for (int s = -S; s <= S; ++s) B.middleCols(3 * (s + S), 3) = pc.load[static_cast<size_t>(s + S)];
+                const Eigen::MatrixXcd Y = hill_hessenberg_solve(pc.H, w, std::move(B));
+                for (int s = -S; s <= S; ++s) accumulate(k, s, Y.middleCols(3 * (s + S), 3), pc.read);
+            } else {
+                for (int s = -S; s <= S; ++s) {
+                    const double nu = w + s * Omega;
+                    if (signed_damping && nu == 0) {  // sgn 0: undamped, neither pencil; a dense solve
+                        Eigen::MatrixXcd D = K0r.cast<Cplx>();
+                        accumulate(k, s, D.partialPivLu().solve(gf[static_cast<size_t>(s + S)]), gr);
+                        continue;
+                    }
+                    const HillPencil& pc = pencil[signed_damping && nu < 0 ? 1 : 0];
+                    accumulate(k, s, hill_hessenberg_solve(pc.H, nu, pc.load[static_cast<size_t>(s + S)]), pc.read);
                 }
-                accumulate(k, s, lu.solve(gf[static_cast<size_t>(s + fr.smax())]), gr);
             }
             progress.step();
         });
-        std::snprintf(line, sizeof line,
-                      "Model 1 in the rotating frame, Hill's method: %d load harmonics, each solved on a %ld-vector Ritz "
-                      "basis (non-rotating modes below %.0f Hz, truncation vectors through C and Ks, static responses "
-                      "at the %d + %d ring nodes) at every frequency (grid not refined)",
-                      out.load_harmonics, static_cast<long>(mb), units::rad_to_hz(wb), out.force_ring,
-                      spec.force_point ? out.response_ring : 0);
+        std::snprintf(
+            line, sizeof line,
+            "Model 1 in the rotating frame, Hill's method: %d load harmonics, each solved on a %ld-vector Ritz "
+            "basis (non-rotating modes below %.0f Hz, truncation vectors through C and Ks, static responses "
+            "at the %d + %d ring nodes; its linearisation in Hessenberg form) at every frequency (grid not refined)",
+            out.load_harmonics, static_cast<long>(mb), units::rad_to_hz(wb), out.force_ring,
+            spec.force_point ? out.response_ring : 0);
     }
     r.H = H[static_cast<size_t>(sidebands)];
     check_finite(r);
