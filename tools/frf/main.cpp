@@ -58,6 +58,11 @@ int main(int argc, char** argv) {
         "  above the basis: --residual FE3D adds it from the 3-D matrices of the basis) and\n"
         "  fe3d-matrices (Model 1: the sparse 3-D system at every frequency, --method direct, for\n"
         "  small meshes and checks).\n"
+        "  --frame rotating (fe3d): a wheel whose asymmetry turns with it (assemble --asymmetry rotating)\n"
+        "  or a perfect one, by Hill's method on Model 1 in the rotating frame: the force fixed in space\n"
+        "  moves round the wheel, each harmonic of it is solved at w + s Omega, and the response at the\n"
+        "  point holds w + p Omega: the direct term (p = 0) and --sidebands P (p = -P..P); damping\n"
+        "  hysteretic, viscous or none (material, exact in that frame); docs/rotating-frame.md §7.\n"
         "  Damping, in the material frame (the strain rate d/dt + Omega d_theta: a wave of harmonic s\n"
         "  at w strains the material at w + s Omega): 'modal' (default) loss factors eta_j of the\n"
         "  non-rotating modes by harmonic and family, defaults 2e-2 (h 0), 2e-3 (h 1), 2e-4 (h >= 2),\n"
@@ -204,6 +209,12 @@ int main(int argc, char** argv) {
             if (a.given("basis-fmax")) fs.basis_fmax_hz = a.real("basis-fmax", 1.0, 1e7);
             const models::Fe3dMatrices m = models::get_fe3d_matrices(in);
             speed(m.mesh.R0, m.mesh.section, m.material.rho);
+            if (fs.method == response::FrfMethod::Direct) {  // one UMFPACK LU at a time, as the fixed frame
+                const double lnz = solve::cholesky_factor_nonzeros(m.K);
+                ctx.memory_budget().require({{"UMFPACK complex LU", kLuBytesPerCholeskyNonzero * lnz},
+                                             {"complex dynamic stiffness", 2 * solve::sparse_bytes(m.K, 16)}},
+                                            advice);
+            }
             hill = response::frf_rotating(m, fs, static_cast<int>(a.integer("sidebands")));
             r = hill->direct;
         } else {
