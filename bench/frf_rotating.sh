@@ -2,8 +2,8 @@
 # frf --frame rotating (Hill's method on Model 1 in the rotating frame, docs/rotating-frame.md
 # §7) against the Eulerian 3-D frf (direct sparse LU at every frequency) on the same fe3d
 # matrices of a perfect wheel at one speed, undamped (the Eulerian 3-D frf has no damping at
-# speed): wall time and peak RSS of each, and the largest difference of the direct terms
-# relative to the largest term at each frequency.
+# speed): wall and CPU time and peak RSS of each (CPU: the machine is shared), and the
+# largest difference of the direct terms relative to the largest term at each frequency.
 #
 #   bench/frf_rotating.sh [BIN [WORKDIR]]   BIN: the tools (default <repo>/install/bin)
 # Environment: SECTORS (48), SIZE (profile2mesh --size, default its own), SPEED (300 km/h),
@@ -21,10 +21,10 @@ timed() {  # NAME CMD...: wall s and peak RSS KiB of CMD in $work/NAME.time, the
     local name=$1
     shift
     cut -d' ' -f1 /proc/loadavg > "$work/$name.load"
-    /usr/bin/time -f '%e %M' -o "$work/$name.time" "$@" > "$work/$name.out" 2> "$work/$name.err" ||
+    /usr/bin/time -f '%e %M %U %S' -o "$work/$name.time" "$@" > "$work/$name.out" 2> "$work/$name.err" ||
         { echo "FAILED $name: $(tail -n 1 "$work/$name.err")" >&2; exit 1; }
 }
-row() { echo "| $2 | $(tail -n 1 "$work/$1.time" | awk '{ printf "%s | %.0f", $1, $2 / 1024 }') | $(cat "$work/$1.load") |"; }
+row() { echo "| $2 | $(tail -n 1 "$work/$1.time" | awk '{ printf "%s | %.1f | %.0f", $1, $3 + $4, $2 / 1024 }') | $(cat "$work/$1.load") |"; }
 
 if [ ! -s "$work/wheel.fe3d.mat" ]; then
     "$bin/profile2mesh" "${size[@]}" -o "$work/wheel.mesh.mat" &&
@@ -40,8 +40,8 @@ d=$(python3 "$here/../tests/cli/frf_rotating_check.py" equal "$work/hill.out" "$
 s=$(python3 "$here/../tests/cli/frf_rotating_check.py" sidebands "$work/hill.out" $(seq -"$SIDEBANDS" -1) $(seq 1 "$SIDEBANDS"))
 echo "$dofs DOF ($SECTORS sectors${SIZE:+, --size $SIZE}), $SPEED km/h, $n frequencies over $BAND Hz, $(nproc) cores; $(date -u +%Y-%m-%d)"
 echo
-echo "| frf | wall s | peak RSS MB | load before |"
-echo "|---|---|---|---|"
+echo "| frf | wall s | CPU s (user + sys) | peak RSS MB | load before |"
+echo "|---|---|---|---|---|"
 row eulerian "Eulerian, direct sparse LU per frequency"
 row hill "--frame rotating (Hill, reduced), --sidebands $SIDEBANDS"
 echo
