@@ -9,6 +9,7 @@
 #include "mesh/section_mesh.hpp"
 #include "models/model.hpp"
 #include "response/frf.hpp"
+#include "response/frf_rotating.hpp"
 #include "solve/memory_estimates.hpp"
 
 #include <chrono>
@@ -60,6 +61,11 @@ int main(int argc, char** argv) {
         "  above the basis: --residual FE3D adds it from the 3-D matrices of the basis) and\n"
         "  fe3d-matrices (Model 1: the sparse 3-D system at every frequency, --method direct, for\n"
         "  small meshes and checks).\n"
+        "  --frame rotating (fe3d): a wheel whose asymmetry turns with it (assemble --asymmetry rotating)\n"
+        "  or a perfect one, by Hill's method on Model 1 in the rotating frame: the force fixed in space\n"
+        "  moves round the wheel, each harmonic of it is solved at w + s Omega, and the response at the\n"
+        "  point holds w + p Omega: the direct term (p = 0) and --sidebands P (p = -P..P); damping\n"
+        "  hysteretic, viscous or none (material, exact in that frame); docs/rotating-frame.md §8.\n"
         "  Damping, in the material frame (the strain rate d/dt + Omega d_theta: a wave of harmonic s\n"
         "  at w strains the material at w + s Omega): 'modal' (default) loss factors eta_j of the\n"
         "  non-rotating modes by harmonic and family, defaults 2e-2 (h 0), 2e-3 (h 1), 2e-4 (h >= 2),\n"
@@ -90,12 +96,18 @@ int main(int argc, char** argv) {
         {"loss", 0, "TABLE", "modal loss factors: [family:]hN[+|-M]=ETA,... over the defaults", ""},
         {"quantity", 0, "Q", "receptance | mobility | accelerance", "receptance"},
         {"method", 0, "M", "reduced | direct (Model 3; Model 1 is always direct)", "reduced"},
-        {"basis-fmax", 0, "HZ", "reduced: non-rotating modes below HZ per harmonic", "2 x the band's top (>= +2 kHz)",
-         cli::Range{1.0, 1e7}, bit(Model::Axi)},
+        {"basis-fmax", 0, "HZ", "reduced: non-rotating modes below HZ (axi: per harmonic; fe3d: --frame rotating)",
+         "2 x the band's top (>= +2 kHz)", cli::Range{1.0, 1e7}, bit(Model::Axi) | bit(Model::Fe3d)},
         {"harmonics", 0, "LIST", "the harmonics summed (each as +-h)", "all in the file", {}, bit(Model::Axi)},
         {"residual", 0, "FE3D", "the fe3d matrices of its basis, to add the static flexibility of the modes above it", "",
          std::nullopt, bit(Model::Modal)},
         {"tsv", 0, "", "print the table instead of the container", ""},
+        {"frame", 0, "F",
+         "fixed | rotating (fe3d: Hill's method on the rotating-frame model, for a wheel whose asymmetry turns "
+         "with it; docs/rotating-frame.md §8)",
+         "fixed"},
+        {"sidebands", 0, "P", "--frame rotating: also the responses at w +- Omega .. w +- P Omega", "0",
+         cli::Range{0, 1000}},
     };
     for (cli::Option& o : cli::burst_options()) spec.options.push_back(std::move(o));
     spec.examples = {
@@ -142,6 +154,10 @@ int main(int argc, char** argv) {
         for (const char* o : {"point", "force-point"})  // checked before the input is read
             if (a.given(o) && a.str(o) != "contact" && a.str(o) != "contact2") cli::parse_point_zrt(a.str(o), o);
         fs.threads = ctx.threads();
+        const bool rotating = a.choice("frame", {"fixed", "rotating"}) == "rotating";
+        if (a.given("sidebands") && !rotating)
+            throw UsageError(
+                "--sidebands applies to --frame rotating (the fixed-frame receptance of a wheel of revolution has none)");
 
         if (!a.flag("tsv")) ctx.check_container_output();
         io::MatFile in = ctx.read_container();
@@ -156,6 +172,11 @@ int main(int argc, char** argv) {
         const MemoryBudget::Hold held = ctx.memory_budget().hold(2 * matrices, "matrices and their copy");
         const bool axi = kind == "axi-matrices";
         a.check_model(model);
+        if (rotating && kind != "fe3d-matrices")
+            throw UsageError("--frame rotating applies to fe3d matrices (Model 1) only, not to " + kind);
+        if (kind == "fe3d-matrices" && a.given("basis-fmax") && !rotating)
+            throw UsageError("--basis-fmax applies to fe3d matrices with --frame rotating only (the fixed frame solves "
+                             "the 3-D system directly)");
         if (kind == "modal-matrices" && fs.method == response::FrfMethod::Direct)
             throw UsageError("--method direct: Model 2 is its modal equations, solved as they are (omit --method)");
         if (axi) {
@@ -172,6 +193,7 @@ int main(int argc, char** argv) {
         };
         const auto t0 = std::chrono::steady_clock::now();
         response::FrfResult r;
+        std::optional<response::HillFrf> hill;
         if (axi) {
             const models::AxiMatrices m = models::get_axi_matrices(in);
             speed(m.mesh.R0, m.mesh, m.material.rho);
@@ -188,6 +210,18 @@ int main(int argc, char** argv) {
             } else {
                 r = response::frf_modal(m, fs);
             }
+        } else if (rotating) {
+            if (a.given("basis-fmax")) fs.basis_fmax_hz = a.real("basis-fmax");
+            const models::Fe3dMatrices m = models::get_fe3d_matrices(in);
+            speed(m.mesh.R0, m.mesh.section, m.material.rho);
+            if (fs.method == response::FrfMethod::Direct) {  // one UMFPACK LU at a time, as the fixed frame
+                const double lnz = solve::cholesky_factor_nonzeros(m.K);
+                ctx.memory_budget().require({{"UMFPACK complex LU", kLuBytesPerCholeskyNonzero * lnz},
+                                             {"complex dynamic stiffness", 2 * solve::sparse_bytes(m.K, 16)}},
+                                            advice);
+            }
+            hill = response::frf_rotating(m, fs, static_cast<int>(a.integer("sidebands")));
+            r = hill->direct;
         } else {
             if (!a.given("method")) fs.method = response::FrfMethod::Direct;
             const models::Fe3dMatrices m = models::get_fe3d_matrices(in);
@@ -213,12 +247,13 @@ int main(int argc, char** argv) {
         ctx.detail("response point: " + mesh::describe(r.response_point));
         if (fs.force_point) ctx.detail("force point: " + mesh::describe(r.force_point));
         if (a.flag("tsv")) {
-            ctx.write_text(response::frf_tsv(r));
+            ctx.write_text(hill ? response::frf_rotating_tsv(*hill) : response::frf_tsv(r));
             return;
         }
         io::MatFile out = io::make_container(
             "frf", std::string("SI: Hz, rad/s, km/h; H in ") + response::unit_of(r.quantity), ctx.provenance(), &in);
-        response::put_frf(out, r);
+        if (hill) response::put_frf_rotating(out, *hill);
+        else response::put_frf(out, r);
         ctx.write_container(out);
     });
 }
