@@ -9,6 +9,7 @@
 #include "solve/sym_modes.hpp"
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <sstream>
@@ -20,9 +21,18 @@ SolidModes solid_modes(const models::Fe3dMatrices& m, double fmax_hz, int thread
     // The solver is one opaque call (Sturm count, factorisation, Lanczos): a stage whose
     // clock keeps running, so a person sees it is alive.
     Progress solving("modes: Sturm count, factorisation, Lanczos (" + std::to_string(m.K.rows()) + " DOF)");
-    solve::SymModes sm = count > 0 ? solve::first_modes(m.K, m.M, count) : solve::lowest_modes(m.K, m.M, wmax * wmax);
+    // With a second core the Sturm count runs beside the factorisation of the shift, in a
+    // child process (this stage is single-threaded, as solve::CountRun::Beside asks).
+    const solve::CountRun run = threads >= 2 ? solve::CountRun::Beside : solve::CountRun::Inline;
+    solve::SymModes sm = count > 0 ? solve::first_modes(m.K, m.M, count)
+                                   : solve::lowest_modes(m.K, m.M, wmax * wmax, solve::Factorization::Auto, run);
     solving.finish();
-    return label_solid_modes(m, std::move(sm), fmax_hz, count, threads);
+    const solve::SymModesTimes times = sm.times;
+    const auto t0 = std::chrono::steady_clock::now();
+    SolidModes out = label_solid_modes(m, std::move(sm), fmax_hz, count, threads);
+    out.times = times;
+    out.labelling_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    return out;
 }
 
 SolidModes label_solid_modes(const models::Fe3dMatrices& m, solve::SymModes sm, double fmax_hz, int count, int threads) {

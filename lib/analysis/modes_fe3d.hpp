@@ -25,6 +25,8 @@ struct SolidModes {
     int sturm_count = 0;
     std::vector<SolidMode> modes;  // ascending frequency
     Eigen::MatrixXd X;             // M-orthonormal mode shapes, Cartesian DOFs
+    solve::SymModesTimes times;    // where the solve's time went (solid_modes), for -v
+    double labelling_s = 0;        // the labels and pairs after it [s]
 };
 
 // Two modes form a degenerate pair when their frequencies agree to this relative

@@ -37,8 +37,19 @@ std::string modes_summary(const ModesResult& r) {
     return std::visit(
         [](const auto& x) {
             std::string s = std::to_string(x.modes.size()) + " modes below " + io::text::fmt("%.6g Hz", x.fmax_hz);
-            if constexpr (std::is_same_v<std::decay_t<decltype(x)>, SolidModes>)
+            if constexpr (std::is_same_v<std::decay_t<decltype(x)>, SolidModes>) {
                 s += " (Sturm count " + std::to_string(x.sturm_count) + ")";
+                const solve::SymModesTimes& t = x.times;
+                if (t.solves > 0) {
+                    char b[256];
+                    std::snprintf(b, sizeof b,
+                                  "; times: Sturm count %.2f s%s, factorisation %.2f s, waited %.2f s, Lanczos %.2f s "
+                                  "(%ld solves), labels %.2f s",
+                                  t.count, t.beside ? " (beside)" : "", t.factorise, t.wait, t.lanczos, t.solves,
+                                  x.labelling_s);
+                    s += b;
+                }
+            }
             return s;
         },
         r);

@@ -5,6 +5,7 @@
 #include "solve/blas_guard.hpp"
 
 #include <Eigen/CholmodSupport>
+#include <algorithm>
 
 namespace ew::solve {
 
@@ -21,6 +22,29 @@ struct SparseCholesky::Impl {
             if (L->is_super) return 8.0 * static_cast<double>(L->xsize) + 4.0 * static_cast<double>(L->ssize);
             return 12.0 * const_cast<SupernodalLLT*>(this)->cholmod().lnz;
         }
+        // x <- the solution of system `sys` (CHOLMOD_L, CHOLMOD_Lt, CHOLMOD_P, CHOLMOD_Pt) in
+        // place; the workspace is kept between calls (one solve per Lanczos step).
+        void solve_system(int sys, Eigen::Ref<Eigen::VectorXd> x) {
+            cholmod_dense b{};
+            b.nrow = static_cast<size_t>(x.size());
+            b.ncol = 1;
+            b.nzmax = b.nrow;
+            b.d = b.nrow;
+            b.x = x.data();
+            b.xtype = CHOLMOD_REAL;
+            b.dtype = CHOLMOD_DOUBLE;
+            if (!cholmod_solve2(sys, m_cholmodFactor, &b, nullptr, &x_, nullptr, &y_, &e_, &cholmod()))
+                throw NumericalError("CHOLMOD triangular solve failed (status " + std::to_string(cholmod().status) + ")");
+            std::copy_n(static_cast<const double*>(x_->x), x.size(), x.data());
+        }
+        ~SupernodalLLT() {
+            cholmod_free_dense(&x_, &cholmod());
+            cholmod_free_dense(&y_, &cholmod());
+            cholmod_free_dense(&e_, &cholmod());
+        }
+
+    private:
+        cholmod_dense *x_ = nullptr, *y_ = nullptr, *e_ = nullptr;
     };
     SupernodalLLT llt;
     Eigen::Index n = -1, nnz = -1;
@@ -32,8 +56,12 @@ struct SparseCholesky::Impl {
 SparseCholesky::SparseCholesky() : impl_(std::make_unique<Impl>()) {}
 SparseCholesky::~SparseCholesky() = default;
 
-void SparseCholesky::factorize(const io::SparseReal& A) {
+void SparseCholesky::analyze(const io::SparseReal& A) {
     std::lock_guard<std::mutex> lock(blas_mutex());
+    analyze_locked(A);
+}
+
+void SparseCholesky::analyze_locked(const io::SparseReal& A) {
     // Same size and nnz: same pattern (callers keep one pattern per matrix family).
     if (A.rows() != impl_->n || A.nonZeros() != impl_->nnz) {
         impl_->llt.analyzePattern(A);
@@ -46,6 +74,11 @@ void SparseCholesky::factorize(const io::SparseReal& A) {
                                         "use a coarser mesh (--size, --sectors) or a machine with more memory");
         impl_->factor_held = process_memory_budget().hold(impl_->factor_bytes, what);
     }
+}
+
+void SparseCholesky::factorize(const io::SparseReal& A) {
+    std::lock_guard<std::mutex> lock(blas_mutex());
+    analyze_locked(A);
     impl_->llt.factorize(A);
     if (impl_->llt.info() != Eigen::Success)
         throw NumericalError("sparse Cholesky failed: the matrix is not positive definite");
@@ -60,6 +93,18 @@ void SparseCholesky::solve_in_place(Eigen::Ref<Eigen::MatrixXd> B) const {
     std::lock_guard<std::mutex> lock(blas_mutex());
     Eigen::MatrixXd X = impl_->llt.solve(B);
     B = X;
+}
+
+void SparseCholesky::lower_solve(Eigen::Ref<Eigen::VectorXd> x) const {
+    std::lock_guard<std::mutex> lock(blas_mutex());
+    impl_->llt.solve_system(CHOLMOD_P, x);
+    impl_->llt.solve_system(CHOLMOD_L, x);
+}
+
+void SparseCholesky::upper_solve(Eigen::Ref<Eigen::VectorXd> x) const {
+    std::lock_guard<std::mutex> lock(blas_mutex());
+    impl_->llt.solve_system(CHOLMOD_Lt, x);
+    impl_->llt.solve_system(CHOLMOD_Pt, x);
 }
 
 Eigen::Index SparseCholesky::rows() const { return impl_->n; }

@@ -21,14 +21,24 @@ public:
 
     // A = L L^T (lower triangle read). NumericalError if A is not positive definite.
     void factorize(const io::SparseReal& A);
+    // The symbolic analysis alone (ordering, factor size checked against the memory budget
+    // and held), so that memory is counted before other work starts; factorize() then reuses
+    // it for a matrix of the same pattern.
+    void analyze(const io::SparseReal& A);
     Eigen::VectorXd solve(const Eigen::VectorXd& b) const;
     void solve_in_place(Eigen::Ref<Eigen::MatrixXd> B) const;  // each column
+    // The two halves of solve(), with CHOLMOD's fill-reducing permutation P (P A P^T = L L^T):
+    // x <- L^{-1} P x and x <- P^T L^{-T} x. Between them L^{-1} P B P^T L^{-T} is symmetric,
+    // the standard form of the shift-invert operator A^{-1} B (solve/sym_modes.cpp).
+    void lower_solve(Eigen::Ref<Eigen::VectorXd> x) const;
+    void upper_solve(Eigen::Ref<Eigen::VectorXd> x) const;
     Eigen::Index rows() const;
     // Size of the factor [bytes], from the symbolic analysis. factorize() checks it against
     // the process's memory budget (core/memory_budget.hpp) before the numeric factorisation.
     double factor_bytes() const;
 
 private:
+    void analyze_locked(const io::SparseReal& A);
     struct Impl;
     std::unique_ptr<Impl> impl_;
 };

@@ -3,20 +3,30 @@
 #include "core/errors.hpp"
 #include "core/memory_budget.hpp"
 #include "solve/canonical_basis.hpp"
+#include "solve/inertia_process.hpp"
 #include "solve/sparse_cholesky.hpp"
 #include "solve/sparse_inertia.hpp"
 #include "solve/sturm.hpp"
 
 #include <Eigen/SparseCholesky>
+#include <Spectra/SymEigsSolver.h>
 #include <Spectra/SymGEigsShiftSolver.h>
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <new>
 #include <numeric>
+#include <optional>
 #include <string>
 
 namespace ew::solve {
 namespace {
+
+[[noreturn]] void not_positive_definite(double sigma) {
+    throw NumericalError("K - sigma M is not positive definite at sigma = " + std::to_string(sigma) +
+                         ": the stiffness has negative eigenvalues (unstable or inconsistent model: assemble "
+                         "never writes one); rebuild the matrices with assemble");
+}
 
 // Below this size the per-harmonic matrices of Model 3 are factorised by Eigen's
 // simplicial methods (no BLAS call overhead, 11 harmonics in 26 ms); above it (Model 1)
@@ -24,50 +34,34 @@ namespace {
 // solve/sparse_inertia.hpp), whose BLAS-3 kernels are 30x faster there.
 constexpr Eigen::Index kLargeModel = 20000;
 
-// y = (K - sigma M)^{-1} x, the operator Spectra iterates with. K - sigma M is SPD for
-// sigma < 0 (K >= 0), so a sparse Cholesky is enough.
+// y = (K - sigma M)^{-1} x, the operator Spectra iterates with on the small models (the
+// large ones: StandardShiftInvertOp below). K - sigma M is SPD for sigma < 0 (K >= 0), so a
+// sparse Cholesky is enough.
 class ShiftInvertOp {
 public:
     using Scalar = double;
-    ShiftInvertOp(const io::SparseReal& K, const io::SparseReal& M, bool large) : K_(K), M_(M), large_(large) {}
+    ShiftInvertOp(const io::SparseReal& K, const io::SparseReal& M) : K_(K), M_(M) {}
     Eigen::Index rows() const { return K_.rows(); }
     Eigen::Index cols() const { return K_.cols(); }
     void set_shift(double sigma) {
         if (factorised_ && sigma == sigma_) return;  // Spectra sets it again on every restart of the driver
-        io::SparseReal A = K_ - sigma * M_;
-        bool ok = true;
-        if (large_) {
-            try {
-                big_.factorize(A);
-            } catch (const NumericalError&) {
-                ok = false;
-            }
-        } else {
-            llt_.compute(A);
-            ok = llt_.info() == Eigen::Success;
-        }
-        if (!ok)
-            throw NumericalError("K - sigma M is not positive definite at sigma = " + std::to_string(sigma) +
-                                 ": the stiffness has negative eigenvalues (unstable or inconsistent model: assemble "
-                                 "never writes one); rebuild the matrices with assemble");
+        llt_.compute(io::SparseReal(K_ - sigma * M_));
+        if (llt_.info() != Eigen::Success) not_positive_definite(sigma);
         factorised_ = true;
         sigma_ = sigma;
     }
     void perform_op(const double* x, double* y) const {
         Eigen::Map<const Eigen::VectorXd> xv(x, rows());
         Eigen::Map<Eigen::VectorXd> yv(y, rows());
-        if (large_) yv = big_.solve(xv);
-        else yv = llt_.solve(xv);
+        yv = llt_.solve(xv);
     }
 
 private:
     const io::SparseReal& K_;
     const io::SparseReal& M_;
-    bool large_;
     bool factorised_ = false;
     double sigma_ = 0;
     Eigen::SimplicialLLT<io::SparseReal, Eigen::Lower, Eigen::AMDOrdering<int>> llt_;
-    SparseCholesky big_;
 };
 
 int negatives_below(const io::SparseReal& K, const io::SparseReal& M, double lambda_max, bool large) {
@@ -128,30 +122,178 @@ void normalise_sign(Eigen::Ref<Eigen::VectorXd> x) {
 }
 
 namespace {
+
+using Clock = std::chrono::steady_clock;
+double since(Clock::time_point t0) { return std::chrono::duration<double>(Clock::now() - t0).count(); }
+
+// The large models' operator in standard form: with P (K - sigma M) P^T = L L^T (CHOLMOD),
+// C = L^{-1} P M P^T L^{-T} is symmetric with the eigenvalues theta = 1 / (lambda - sigma)
+// and the eigenvectors y = L^T P x. Lanczos on C needs Euclidean inner products only; on
+// A^{-1} M (Spectra's generalised shift-invert) every inner product, norm and
+// re-orthogonalisation is an M product: five or six of them a step, as long as the solve
+// itself (measured on the paper-size wheel: docs/performance.md §15).
+class StandardShiftInvertOp {
+public:
+    using Scalar = double;
+    StandardShiftInvertOp(const SparseCholesky& factor, const io::SparseReal& M) : factor_(factor), M_(M), t_(M.rows()) {}
+    Eigen::Index rows() const { return M_.rows(); }
+    Eigen::Index cols() const { return M_.rows(); }
+    void perform_op(const double* x, double* y) const {
+        t_ = Eigen::Map<const Eigen::VectorXd>(x, rows());
+        factor_.upper_solve(t_);
+        Eigen::Map<Eigen::VectorXd> yv(y, rows());
+        yv.noalias() = M_ * t_;
+        factor_.lower_solve(yv);
+        ++solves_;
+    }
+    long solves() const { return solves_; }
+
+private:
+    const SparseCholesky& factor_;
+    const io::SparseReal& M_;
+    mutable Eigen::VectorXd t_;
+    mutable long solves_ = 0;
+};
+
+// The eigenpairs below lambda_max among Lanczos' converged ones, ascending, canonical
+// (degenerate clusters, signs); NumericalError if more than the Sturm count.
+SymModes keep_below(const Eigen::VectorXd& lam, const Eigen::MatrixXd& X, const io::SparseReal& M, double lambda_max,
+                    int want, SymModes out) {
+    std::vector<Eigen::Index> idx;
+    for (Eigen::Index i = 0; i < lam.size(); ++i)
+        if (lam[i] < lambda_max) idx.push_back(i);
+    std::sort(idx.begin(), idx.end(), [&](auto a, auto b) { return lam[a] < lam[b]; });
+    const Eigen::Index got = static_cast<Eigen::Index>(idx.size());
+    out.lambda.resize(got);
+    out.X.resize(X.rows(), got);
+    for (Eigen::Index k = 0; k < got; ++k) {
+        out.lambda[k] = lam[idx[k]];
+        out.X.col(k) = X.col(idx[k]);
+    }
+    canonicalise_degenerate(out.lambda, out.X, M, 1e-8 * lambda_max);
+    for (Eigen::Index k = 0; k < got; ++k) normalise_sign(out.X.col(k));
+    if (got > want)
+        throw NumericalError("Lanczos found " + std::to_string(got) +
+                             " eigenvalues below the bound but the Sturm count is " + std::to_string(want) +
+                             " (ill-conditioned stiffness?)");
+    return out;
+}
+
+// Lanczos' subspace for nev wanted eigenpairs.
+Eigen::Index krylov_dimension(Eigen::Index nev, Eigen::Index n) {
+    return std::min<Eigen::Index>(n, std::max<Eigen::Index>(2 * nev + 1, nev + 20));
+}
+
+// The large models (CHOLMOD, MUMPS): K - sigma M analysed (its factor's memory held), the
+// count started beside it when asked, the numeric factorisation, then Lanczos on the
+// standard form. known >= 0: the count at lambda_max is already made (first_modes).
+SymModes lowest_modes_large(const io::SparseReal& K, const io::SparseReal& M, double lambda_max, int known, CountRun run) {
+    const Eigen::Index n = K.rows();
+    SymModes out;
+    out.lambda_max = lambda_max;
+    const double sigma = -1e-2 * lambda_max;
+    auto t0 = Clock::now();
+    SparseCholesky factor;
+    std::optional<InertiaProcess> beside;
+    int want = known;
+    {
+        MemoryBudget::Hold shifted = process_memory_budget().hold(12.0 * static_cast<double>(K.nonZeros()), "K - sigma M");
+        process_memory_budget().require({}, "use a coarser mesh (--size, --sectors)");
+        const io::SparseReal A = K - sigma * M;
+        factor.analyze(A);  // the factor's memory is checked and held before the count starts
+        if (want < 0 && run == CountRun::Beside) {
+            out.times.beside = true;
+            beside.emplace(K, M, lambda_max);
+        } else if (want < 0) {
+            // Inline: the count before the numeric factorisation (never two factorisations
+            // side by side in one process: the BLAS is serial and not thread-safe).
+            out.times.factorise += since(t0);
+            const auto tc = Clock::now();
+            want = negatives_below(K, M, lambda_max, true);
+            out.times.count = since(tc);
+            t0 = Clock::now();
+        }
+        try {
+            factor.factorize(A);
+        } catch (const NumericalError&) {
+            not_positive_definite(sigma);
+        }
+    }
+    out.times.factorise += since(t0);
+    if (beside) {
+        const auto tw = Clock::now();
+        want = beside->wait();
+        out.times.wait = since(tw);
+        out.times.count = beside->seconds();
+    }
+    out.sturm_count = want;
+    if (want == 0) {
+        out.lambda.resize(0);
+        out.X.resize(n, 0);
+        return out;
+    }
+    // Lanczos' basis (ncv vectors, at the first attempt) and the eigenvectors (Spectra's Ritz
+    // vectors, their copy and the result) beside the factor.
+    const double nd = static_cast<double>(n);
+    MemoryBudget::Hold lanczos =
+        process_memory_budget().hold(8 * nd * static_cast<double>(krylov_dimension(want, n)), "Lanczos basis");
+    MemoryBudget::Hold vectors = process_memory_budget().hold(3 * 8 * nd * want, "eigenvectors");
+    process_memory_budget().require({}, "ask for fewer modes (a lower --fmax or --count) or use a coarser mesh");
+    const auto tl = Clock::now();
+    StandardShiftInvertOp op(factor, M);
+    Eigen::Index nev = want, got = 0;
+    for (int attempt = 0; attempt < 4; ++attempt) {
+        if (nev >= n) nev = n - 1;
+        Spectra::SymEigsSolver<StandardShiftInvertOp> eigs(op, nev, krylov_dimension(nev, n));
+        try {
+            eigs.init();
+            eigs.compute(Spectra::SortRule::LargestAlge, 2000, 1e-12, Spectra::SortRule::LargestAlge);
+        } catch (const NumericalError&) {
+            throw;
+        } catch (const std::bad_alloc&) {
+            throw;
+        } catch (const std::exception& e) {
+            lanczos_failed(M, std::string("Spectra: ") + e.what());
+        }
+        if (eigs.info() != Spectra::CompInfo::Successful) {
+            nev = nev + 10;
+            continue;
+        }
+        // lambda = sigma + 1 / theta; x = P^T L^{-T} y, scaled to x^T M x = 1.
+        const Eigen::VectorXd theta = eigs.eigenvalues();
+        Eigen::VectorXd lam = sigma + theta.array().inverse();
+        got = (lam.array() < lambda_max).count();
+        if (got < want) {
+            nev = nev + std::max<Eigen::Index>(5, want - got);
+            continue;
+        }
+        Eigen::MatrixXd X = eigs.eigenvectors();
+        for (Eigen::Index k = 0; k < X.cols(); ++k) {
+            factor.upper_solve(X.col(k));
+            X.col(k) /= std::sqrt(X.col(k).dot(M * X.col(k)));
+        }
+        out.times.solves = op.solves();
+        SymModes kept = keep_below(lam, X, M, lambda_max, want, std::move(out));
+        kept.times.lanczos = since(tl);
+        return kept;
+    }
+    lanczos_failed(M, "found " + std::to_string(got) + " of the " + std::to_string(want) +
+                          " modes below the frequency bound (Sturm count)");
+}
+
 // lowest_modes with the Sturm count at lambda_max already known (known >= 0), so that
 // first_modes does not factorise K - lambda_max M a second time.
 SymModes lowest_modes_counted(const io::SparseReal& K, const io::SparseReal& M, double lambda_max, Factorization f,
-                              int known);
-}  // namespace
-
-SymModes lowest_modes(const io::SparseReal& K, const io::SparseReal& M, double lambda_max, Factorization f) {
-    return lowest_modes_counted(K, M, lambda_max, f, -1);
-}
-
-namespace {
-SymModes lowest_modes_counted(const io::SparseReal& K, const io::SparseReal& M, double lambda_max, Factorization f,
-                              int known) {
+                              int known, CountRun run = CountRun::Inline) {
     const Eigen::Index n = K.rows();
     const bool large = f == Factorization::Supernodal || (f == Factorization::Auto && n > kLargeModel);
+    if (large) return lowest_modes_large(K, M, lambda_max, known, run);
     SymModes out;
     // A shift well below the rigid modes but not so far that convergence suffers.
     const double sigma = -1e-2 * lambda_max;
-    ShiftInvertOp op(K, M, large);
-    // The count (an LDL^T of K - lambda_max M) first: it also checks the input. The
-    // large-model factorisations are never run side by side: Debian's serial OpenBLAS,
-    // which both call, is not safe to call from two threads at once (measured: the second
-    // factorisation fails at random).
-    out.sturm_count = known >= 0 ? known : negatives_below(K, M, lambda_max, large);
+    ShiftInvertOp op(K, M);
+    // The count (an LDL^T of K - lambda_max M) first: it also checks the input.
+    out.sturm_count = known >= 0 ? known : negatives_below(K, M, lambda_max, false);
     out.lambda_max = lambda_max;
     const int want = out.sturm_count;
     // What Lanczos keeps beside the factor: its basis (ncv vectors, at the first attempt)
@@ -173,8 +315,8 @@ SymModes lowest_modes_counted(const io::SparseReal& K, const io::SparseReal& M, 
     Eigen::Index nev = want, got = 0;
     for (int attempt = 0; attempt < 4; ++attempt) {
         if (nev >= n) nev = n - 1;
-        Eigen::Index ncv = std::min<Eigen::Index>(n, std::max<Eigen::Index>(2 * nev + 1, nev + 20));
-        Spectra::SymGEigsShiftSolver<ShiftInvertOp, MassOp, Spectra::GEigsMode::ShiftInvert> eigs(op, bop, nev, ncv, sigma);
+        Spectra::SymGEigsShiftSolver<ShiftInvertOp, MassOp, Spectra::GEigsMode::ShiftInvert> eigs(
+            op, bop, nev, krylov_dimension(nev, n), sigma);
         try {
             eigs.init();
             eigs.compute(Spectra::SortRule::LargestMagn, 2000, 1e-12, Spectra::SortRule::SmallestAlge);
@@ -189,37 +331,23 @@ SymModes lowest_modes_counted(const io::SparseReal& K, const io::SparseReal& M, 
             nev = nev + 10;
             continue;
         }
-        Eigen::VectorXd lam = eigs.eigenvalues();
-        Eigen::MatrixXd X = eigs.eigenvectors();
-        // Keep those below the bound, ascending.
-        std::vector<Eigen::Index> idx;
-        for (Eigen::Index i = 0; i < lam.size(); ++i)
-            if (lam[i] < lambda_max) idx.push_back(i);
-        std::sort(idx.begin(), idx.end(), [&](auto a, auto b) { return lam[a] < lam[b]; });
-        got = static_cast<Eigen::Index>(idx.size());
+        const Eigen::VectorXd lam = eigs.eigenvalues();
+        got = (lam.array() < lambda_max).count();
         if (got < want) {
             nev = nev + std::max<Eigen::Index>(5, want - got);
             continue;
         }
-        out.lambda.resize(got);
-        out.X.resize(n, got);
-        for (Eigen::Index k = 0; k < got; ++k) {
-            out.lambda[k] = lam[idx[k]];
-            out.X.col(k) = X.col(idx[k]);
-        }
-        canonicalise_degenerate(out.lambda, out.X, M, 1e-8 * lambda_max);
-        for (Eigen::Index k = 0; k < got; ++k) normalise_sign(out.X.col(k));
-        if (got > want)
-            throw NumericalError("Lanczos found " + std::to_string(got) +
-                                 " eigenvalues below the bound but the Sturm count is " + std::to_string(want) +
-                                 " (ill-conditioned stiffness?)");
-        return out;
+        return keep_below(lam, eigs.eigenvectors(), M, lambda_max, want, std::move(out));
     }
     lanczos_failed(M, "found " + std::to_string(got) + " of the " + std::to_string(want) +
                           " modes below the frequency bound (Sturm count)");
 }
 
 }  // namespace
+
+SymModes lowest_modes(const io::SparseReal& K, const io::SparseReal& M, double lambda_max, Factorization f, CountRun run) {
+    return lowest_modes_counted(K, M, lambda_max, f, -1, run);
+}
 
 SymModes first_modes(const io::SparseReal& K, const io::SparseReal& M, int count, Factorization f) {
     if (count < 1) throw UsageError("the number of modes must be >= 1");

@@ -9,11 +9,22 @@
 
 namespace ew::solve {
 
+// Where the time of one solve went [s], for -v (the large models' path fills it).
+struct SymModesTimes {
+    double count = 0;      // the Sturm count (MUMPS' LDL^T of K - lambda_max M)
+    double factorise = 0;  // K - sigma M: formed, analysed, factorised (CHOLMOD)
+    double wait = 0;       // waiting for a count made beside the factorisation
+    double lanczos = 0;    // Lanczos and the eigenvectors
+    long solves = 0;       // shift-invert operator applications
+    bool beside = false;   // the count was made in a child process beside the factorisation
+};
+
 struct SymModes {
     Eigen::VectorXd lambda;  // ascending, omega^2 [rad^2/s^2]
     Eigen::MatrixXd X;       // M-orthonormal columns, sign-normalised
     int sturm_count = 0;     // eigenvalues below lambda_max by inertia
     double lambda_max = 0;   // the bound the count was made at
+    SymModesTimes times;
 };
 
 // All eigenpairs with lambda < lambda_max (K symmetric PSD, M SPD). `shift` < 0 sets
@@ -23,8 +34,14 @@ struct SymModes {
 // or CHOLMOD supernodal + MUMPS (large: BLAS-3). Auto picks by size (20,000 DOFs).
 enum class Factorization { Auto, Simplicial, Supernodal };
 
+// Where the large models' Sturm count runs: in the caller before the factorisation of the
+// shift (Inline), or in a child process on another core while the caller factorises the
+// shift (Beside, solve/inertia_process.hpp: only from a single-threaded stage of a serial
+// tool). The count and the modes are the same either way.
+enum class CountRun { Inline, Beside };
+
 SymModes lowest_modes(const io::SparseReal& K, const io::SparseReal& M, double lambda_max,
-                      Factorization f = Factorization::Auto);
+                      Factorization f = Factorization::Auto, CountRun run = CountRun::Inline);
 
 // The `count` lowest eigenpairs (a degenerate cluster at the cut is kept whole). The bound
 // is found by inertia counts (x4 steps from (2 pi 500 Hz)^2, then bisection so that it
