@@ -6,7 +6,8 @@
 #   bench/modes_vs_ccx.sh [BIN [WORKDIR]]   BIN: the tools (default <repo>/install/bin)
 # Environment: SECTORS (132), FMAX (5000 Hz), ROUNDS (2), CCX_MODES (eigenvalues asked of ccx,
 #   default 49: the issue's deck, `extrude3d --export wheel.inp --inp-modes 49`),
-#   MODES_THREADS (2: `modes --threads`; ccx has 2 threads, as in fe3d.sh).
+#   MODES_THREADS (2: `modes --threads`; ccx has 2 threads, as in fe3d.sh),
+#   BASE_BIN (optional: another build's tools, whose `modes` runs third in each round: before/after).
 # Prints Markdown on stdout; exit 1 if a stage fails or the two disagree by more than 1e-6.
 # Peak memory: /usr/bin/time's is the largest single process; `modes` counts the Sturm count
 # in a child process beside the parent (solve/inertia_process.hpp), so the peak of the two
@@ -62,6 +63,7 @@ main_vs() {
         ccx_freqs "$work/ccx/wheel.dat" > "$work/ccx_$r.freq"
         sampled "modes_$r" "$bin/modes" --tsv -v --threads "$threads" --fmax "$fmax" -i "$work/wheel.fe3d.mat"
         ours_freqs "$work/modes_$r.out" > "$work/ours_$r.freq"
+        [ -n "${BASE_BIN:-}" ] && sampled "base_$r" "$BASE_BIN/modes" --tsv --threads "$threads" --fmax "$fmax" -i "$work/wheel.fe3d.mat"
     done
     local up1
     up1=$(uptime)
@@ -85,6 +87,12 @@ main_vs() {
     done
     [ "$failed" = 0 ] && echo "| all | $sum_c | $sum_m | **$(echo "$sum_c $sum_m" | awk '{ printf "%.2f", $1 / $2 }')** | | |"
     echo
+    if [ -n "${BASE_BIN:-}" ]; then
+        for r in $(seq 1 "$rounds"); do
+            ok "base_$r" && echo "BASE_BIN modes, round $r: $(wall_s "base_$r") s, $(cat "$work/base_$r.tree") MB, load $(load_at "base_$r"): ccx / base modes $(echo "$(wall_s "ccx_$r") $(wall_s "base_$r")" | awk '{ printf "%.2f", $1 / $2 }')$(cmp -s "$work/base_$r.out" "$work/modes_$r.out" && echo ', the same table' || echo ', tables differ (compare them with matdiff on containers)')"
+        done
+        echo
+    fi
     for r in $(seq 1 "$rounds"); do
         ok "modes_$r" && echo "modes round $r (-v): $(grep -o 'times: .*' "$work/modes_$r.err")"
     done

@@ -44,8 +44,9 @@ std::string modes_summary(const ModesResult& r) {
                     char b[256];
                     std::snprintf(b, sizeof b,
                                   "; times: Sturm count %.2f s%s, factorisation %.2f s, waited %.2f s, Lanczos %.2f s "
-                                  "(%ld solves), labels %.2f s",
+                                  "(%ld vectors solved%s), labels %.2f s",
                                   t.count, t.beside ? " (beside)" : "", t.factorise, t.wait, t.lanczos, t.solves,
+                                  t.block_fallback ? "; block Lanczos not converged, Spectra's after it" : "",
                                   x.labelling_s);
                     s += b;
                 }

@@ -24,18 +24,20 @@ struct SparseCholesky::Impl {
         }
         // x <- the solution of system `sys` (CHOLMOD_L, CHOLMOD_Lt, CHOLMOD_P, CHOLMOD_Pt) in
         // place; the workspace is kept between calls (one solve per Lanczos step).
-        void solve_system(int sys, Eigen::Ref<Eigen::VectorXd> x) {
+        void solve_system(int sys, Eigen::Ref<Eigen::MatrixXd> x) {
             cholmod_dense b{};
-            b.nrow = static_cast<size_t>(x.size());
-            b.ncol = 1;
-            b.nzmax = b.nrow;
-            b.d = b.nrow;
+            b.nrow = static_cast<size_t>(x.rows());
+            b.ncol = static_cast<size_t>(x.cols());
+            b.d = static_cast<size_t>(x.outerStride());
+            b.nzmax = b.d * b.ncol;
             b.x = x.data();
             b.xtype = CHOLMOD_REAL;
             b.dtype = CHOLMOD_DOUBLE;
             if (!cholmod_solve2(sys, m_cholmodFactor, &b, nullptr, &x_, nullptr, &y_, &e_, &cholmod()))
                 throw NumericalError("CHOLMOD triangular solve failed (status " + std::to_string(cholmod().status) + ")");
-            std::copy_n(static_cast<const double*>(x_->x), x.size(), x.data());
+            const double* r = static_cast<const double*>(x_->x);
+            for (Eigen::Index c = 0; c < x.cols(); ++c)
+                std::copy_n(r + c * static_cast<Eigen::Index>(x_->d), x.rows(), x.col(c).data());
         }
         ~SupernodalLLT() {
             cholmod_free_dense(&x_, &cholmod());
@@ -95,13 +97,13 @@ void SparseCholesky::solve_in_place(Eigen::Ref<Eigen::MatrixXd> B) const {
     B = X;
 }
 
-void SparseCholesky::lower_solve(Eigen::Ref<Eigen::VectorXd> x) const {
+void SparseCholesky::lower_solve(Eigen::Ref<Eigen::MatrixXd> x) const {
     std::lock_guard<std::mutex> lock(blas_mutex());
     impl_->llt.solve_system(CHOLMOD_P, x);
     impl_->llt.solve_system(CHOLMOD_L, x);
 }
 
-void SparseCholesky::upper_solve(Eigen::Ref<Eigen::VectorXd> x) const {
+void SparseCholesky::upper_solve(Eigen::Ref<Eigen::MatrixXd> x) const {
     std::lock_guard<std::mutex> lock(blas_mutex());
     impl_->llt.solve_system(CHOLMOD_Lt, x);
     impl_->llt.solve_system(CHOLMOD_Pt, x);

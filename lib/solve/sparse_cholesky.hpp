@@ -28,10 +28,11 @@ public:
     Eigen::VectorXd solve(const Eigen::VectorXd& b) const;
     void solve_in_place(Eigen::Ref<Eigen::MatrixXd> B) const;  // each column
     // The two halves of solve(), with CHOLMOD's fill-reducing permutation P (P A P^T = L L^T):
-    // x <- L^{-1} P x and x <- P^T L^{-T} x. Between them L^{-1} P B P^T L^{-T} is symmetric,
-    // the standard form of the shift-invert operator A^{-1} B (solve/sym_modes.cpp).
-    void lower_solve(Eigen::Ref<Eigen::VectorXd> x) const;
-    void upper_solve(Eigen::Ref<Eigen::VectorXd> x) const;
+    // X <- L^{-1} P X and X <- P^T L^{-T} X, each column. Between them L^{-1} P B P^T L^{-T}
+    // is symmetric, the standard form of the shift-invert operator A^{-1} B
+    // (solve/sym_modes.cpp). A block of columns reads the factor once.
+    void lower_solve(Eigen::Ref<Eigen::MatrixXd> X) const;
+    void upper_solve(Eigen::Ref<Eigen::MatrixXd> X) const;
     Eigen::Index rows() const;
     // Size of the factor [bytes], from the symbolic analysis. factorize() checks it against
     // the process's memory budget (core/memory_budget.hpp) before the numeric factorisation.

@@ -2,6 +2,7 @@
 
 #include "core/errors.hpp"
 #include "core/memory_budget.hpp"
+#include "solve/block_lanczos.hpp"
 #include "solve/canonical_basis.hpp"
 #include "solve/inertia_process.hpp"
 #include "solve/sparse_cholesky.hpp"
@@ -179,6 +180,14 @@ SymModes keep_below(const Eigen::VectorXd& lam, const Eigen::MatrixXd& X, const 
     return out;
 }
 
+// Block Lanczos' width and largest space for `want` eigenpairs: 8 vectors hold the six
+// rigid motions and the pairs of the cyclic wheel; measured on the paper-size wheel
+// (docs/performance.md §15), 49 modes converge at 27 blocks (216 vectors).
+constexpr int kBlock = 8;
+Eigen::Index block_krylov_dimension(Eigen::Index want, Eigen::Index n) {
+    return std::min<Eigen::Index>(n, std::max<Eigen::Index>(6 * want, want + 20 * kBlock));
+}
+
 // Lanczos' subspace for nev wanted eigenpairs.
 Eigen::Index krylov_dimension(Eigen::Index nev, Eigen::Index n) {
     return std::min<Eigen::Index>(n, std::max<Eigen::Index>(2 * nev + 1, nev + 20));
@@ -232,9 +241,37 @@ SymModes lowest_modes_large(const io::SparseReal& K, const io::SparseReal& M, do
         out.X.resize(n, 0);
         return out;
     }
-    // Lanczos' basis (ncv vectors, at the first attempt) and the eigenvectors (Spectra's Ritz
-    // vectors, their copy and the result) beside the factor.
+    // Block Lanczos first (solve/block_lanczos.hpp): its basis, the eigenvectors and their copy.
     const double nd = static_cast<double>(n);
+    const Eigen::Index max_dim = block_krylov_dimension(want, n);
+    {
+        MemoryBudget::Hold basis =
+            process_memory_budget().hold(8 * nd * static_cast<double>(max_dim + kBlock), "Lanczos basis");
+        MemoryBudget::Hold vectors = process_memory_budget().hold(2 * 8 * nd * want, "eigenvectors");
+        process_memory_budget().require({}, "ask for fewer modes (a lower --fmax or --count) or use a coarser mesh");
+        const auto tl = Clock::now();
+        const BlockOperator C = [&](Eigen::Ref<Eigen::MatrixXd> X) {
+            factor.upper_solve(X);
+            const Eigen::MatrixXd MX = M * X;
+            X = MX;
+            factor.lower_solve(X);
+        };
+        BlockLanczosResult r = block_lanczos(C, n, want, 1.0 / (lambda_max - sigma), kBlock, max_dim, 1e-12);
+        out.times.solves = r.applications;
+        if (r.converged) {
+            // lambda = sigma + 1 / theta; x = P^T L^{-T} y, scaled to x^T M x = 1.
+            const Eigen::VectorXd lam = sigma + r.theta.array().inverse();
+            factor.upper_solve(r.Y);
+            for (Eigen::Index k = 0; k < r.Y.cols(); ++k) r.Y.col(k) /= std::sqrt(r.Y.col(k).dot(M * r.Y.col(k)));
+            SymModes kept = keep_below(lam, r.Y, M, lambda_max, want, std::move(out));
+            kept.times.lanczos = since(tl);
+            return kept;
+        }
+        out.times.lanczos = since(tl);
+        out.times.block_fallback = true;
+    }
+    // Not converged within its space (not seen on the wheels measured): Spectra's restarted
+    // Lanczos on the same operator, one vector at a time; -v says it ran.
     MemoryBudget::Hold lanczos =
         process_memory_budget().hold(8 * nd * static_cast<double>(krylov_dimension(want, n)), "Lanczos basis");
     MemoryBudget::Hold vectors = process_memory_budget().hold(3 * 8 * nd * want, "eigenvectors");
@@ -272,9 +309,9 @@ SymModes lowest_modes_large(const io::SparseReal& K, const io::SparseReal& M, do
             factor.upper_solve(X.col(k));
             X.col(k) /= std::sqrt(X.col(k).dot(M * X.col(k)));
         }
-        out.times.solves = op.solves();
+        out.times.solves += op.solves();
         SymModes kept = keep_below(lam, X, M, lambda_max, want, std::move(out));
-        kept.times.lanczos = since(tl);
+        kept.times.lanczos += since(tl);
         return kept;
     }
     lanczos_failed(M, "found " + std::to_string(got) + " of the " + std::to_string(want) +

@@ -11,12 +11,13 @@ namespace ew::solve {
 
 // Where the time of one solve went [s], for -v (the large models' path fills it).
 struct SymModesTimes {
-    double count = 0;      // the Sturm count (MUMPS' LDL^T of K - lambda_max M)
-    double factorise = 0;  // K - sigma M: formed, analysed, factorised (CHOLMOD)
-    double wait = 0;       // waiting for a count made beside the factorisation
-    double lanczos = 0;    // Lanczos and the eigenvectors
-    long solves = 0;       // shift-invert operator applications
-    bool beside = false;   // the count was made in a child process beside the factorisation
+    double count = 0;             // the Sturm count (MUMPS' LDL^T of K - lambda_max M)
+    double factorise = 0;         // K - sigma M: formed, analysed, factorised (CHOLMOD)
+    double wait = 0;              // waiting for a count made beside the factorisation
+    double lanczos = 0;           // Lanczos and the eigenvectors
+    long solves = 0;              // vectors the shift-invert operator was applied to
+    bool block_fallback = false;  // block Lanczos did not converge: Spectra's ran after it
+    bool beside = false;          // the count was made in a child process beside the factorisation
 };
 
 struct SymModes {
