@@ -131,8 +131,8 @@ double since(Clock::time_point t0) { return std::chrono::duration<double>(Clock:
 // C = L^{-1} P M P^T L^{-T} is symmetric with the eigenvalues theta = 1 / (lambda - sigma)
 // and the eigenvectors y = L^T P x. Lanczos on C needs Euclidean inner products only; on
 // A^{-1} M (Spectra's generalised shift-invert) every inner product, norm and
-// re-orthogonalisation is an M product: five or six of them a step, as long as the solve
-// itself (measured on the paper-size wheel: docs/performance.md §15).
+// re-orthogonalisation is an M product: five or six of them a step, about 9 % of the
+// previous run against 20 % for its solves (perf, paper-size wheel: docs/performance.md §15).
 class StandardShiftInvertOp {
 public:
     using Scalar = double;
