@@ -7,7 +7,7 @@ set(EW_QUICK_TESTS
   test_matfile test_assignment test_dense_sym_band test_axi_integrators test_solid_integrators test_wedge_elements
   test_profile test_s1002 test_section_mesher test_perturbation test_axis_regularity test_mesh_exports_wedges
   cli.profile2mesh cli.matinfo_matdiff cli.help_examples cli.bad_input_options
-  test_noise test_bem_axi test_rotating_asymmetry)
+  test_noise test_bem_axi test_rotating_asymmetry test_large_modes)
 
 # Unit and verification tests: one GoogleTest executable per file in tests/unit/.
 file(GLOB EW_UNIT_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/unit/*.cpp)
