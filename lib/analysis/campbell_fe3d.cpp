@@ -26,7 +26,7 @@ namespace {
 // M-orthonormalised and turned into parity shapes, symmetric first, as Model 3 does
 // (campbell.cpp), so that the wheels' parity is a label and not chance. A cluster already
 // of one parity each keeps its shapes, only ordered.
-void mirror_parity(const std::vector<int>& mir, const io::SparseReal& M, std::vector<solve::SolidGyroRoot>& roots) {
+void mirror_parity(const std::vector<int>& mir, const io::SparseReal& M, std::vector<solve::Fe3dGyroRoot>& roots) {
     for (size_t i = 0; i < roots.size();) {
         size_t j = i + 1;
         while (j < roots.size() &&
@@ -55,12 +55,12 @@ void mirror_parity(const std::vector<int>& mir, const io::SparseReal& M, std::ve
 
 }  // namespace
 
-CampbellRoot label_solid_root(int speed, std::complex<double> omega, const Eigen::VectorXd& xr, const Eigen::VectorXd& xi,
-                              const SolidModeLabeller& labeller) {
+CampbellRoot label_fe3d_root(int speed, std::complex<double> omega, const Eigen::VectorXd& xr, const Eigen::VectorXd& xi,
+                             const Fe3dModeLabeller& labeller) {
     CampbellRoot r;
     r.speed = speed;
     const double f = units::rad_to_hz(std::abs(omega.real()));
-    SolidModeLabel lab = labeller.label(xr, xi, f, kRigidHz);
+    Fe3dModeLabel lab = labeller.label(xr, xi, f, kRigidHz);
     r.h = std::abs(lab.h);
     r.label = lab.label;
     // A wave along +theta travels with the rotation (Omega > 0 about +z).
@@ -76,10 +76,10 @@ void sort_campbell_point(std::vector<CampbellRoot>& roots) {
     });
 }
 
-CampbellResult campbell_solid(const models::Fe3dMatrices& m, const CampbellSpec& spec, const SolidCampbellOptions& options) {
+CampbellResult campbell_fe3d(const models::Fe3dMatrices& m, const CampbellSpec& spec, const Fe3dCampbellOptions& options) {
     models::require_frame(m.asymmetry, spec.frame == Frame::Fixed ? "fixed" : "rotating", "campbell");
     if (spec.full_solver) throw UsageError("--full: the unreduced solver is for the axi model (too large in 3-D)");
-    solve::SolidGyroOptions opt;
+    solve::Fe3dGyroOptions opt;
     opt.omega_max = units::hz_to_rad(spec.fmax_hz);
     opt.basis_factor = spec.basis_factor;
     opt.rel_tol = spec.rel_tol;
@@ -96,17 +96,17 @@ CampbellResult campbell_solid(const models::Fe3dMatrices& m, const CampbellSpec&
         rf = models::rotating_frame(m);
     }
     const bool rot = spec.frame == Frame::Rotating;
-    solve::SolidGyroMatrices gm{&m.K, rot ? &rf.Ks : &m.Ks, rot ? &rf.C : &m.G, &m.M};
+    solve::Fe3dGyroMatrices gm{&m.K, rot ? &rf.Ks : &m.Ks, rot ? &rf.C : &m.G, &m.M};
     Progress basis("campbell: non-rotating basis (factorisation, Lanczos)");
-    solve::SolidGyroscopicSolver solver(gm, opt);
+    solve::Fe3dGyroscopicSolver solver(gm, opt);
     basis.finish();
     const int ns = static_cast<int>(spec.Omega.size());
-    return campbell_solid_sweep(m, spec, solver.basis_size(), std::max(1, std::min(spec.threads, ns)),
-                                [&](double Omega) { return solver.solve(Omega); });
+    return campbell_fe3d_sweep(m, spec, solver.basis_size(), std::max(1, std::min(spec.threads, ns)),
+                               [&](double Omega) { return solver.solve(Omega); });
 }
 
-CampbellResult campbell_solid_sweep(const models::Fe3dMatrices& m, const CampbellSpec& spec, Eigen::Index basis_size,
-                                    int workers, const SolidPointSolver& solve) {
+CampbellResult campbell_fe3d_sweep(const models::Fe3dMatrices& m, const CampbellSpec& spec, Eigen::Index basis_size,
+                                   int workers, const SolidPointSolver& solve) {
     const int ns = static_cast<int>(spec.Omega.size());
     const double n = static_cast<double>(m.M.rows());
     // Each speed enriches its own copy of the reduced basis V (n x q).
@@ -114,8 +114,8 @@ CampbellResult campbell_solid_sweep(const models::Fe3dMatrices& m, const Campbel
         8.0 * n * static_cast<double>(basis_size) * (1 + workers), "reduced basis and a copy per worker");
     // Each speed's roots are labelled by the worker that found them, and their complex
     // shapes dropped there: the sweep keeps one copy of every shape, the result's.
-    const SolidModeLabeller labeller(m.mesh, m.material);
-    std::vector<solve::SolidGyroSolution> sol(ns);
+    const Fe3dModeLabeller labeller(m.mesh, m.material);
+    std::vector<solve::Fe3dGyroSolution> sol(ns);
     std::vector<std::vector<CampbellRoot>> found(ns);
     Progress sweep("campbell: speeds", ns);
     auto point = [&](int s, int) {
@@ -124,7 +124,7 @@ CampbellResult campbell_solid_sweep(const models::Fe3dMatrices& m, const Campbel
         for (auto& gr : sol[s].roots) {
             Eigen::VectorXd xr = gr.x.real(), xi = gr.x.imag();
             gr.x.resize(0);
-            CampbellRoot r = label_solid_root(s, gr.omega, xr, xi, labeller);
+            CampbellRoot r = label_fe3d_root(s, gr.omega, xr, xi, labeller);
             r.error_hz = units::rad_to_hz(gr.error_estimate);
             if (spec.keep_vectors) {
                 r.x = std::move(xr);
@@ -149,7 +149,7 @@ CampbellResult campbell_solid_sweep(const models::Fe3dMatrices& m, const Campbel
 
     CampbellResult out = empty_campbell(spec);
     for (int s = 0; s < ns; ++s) {
-        const solve::SolidGyroSolution& g = sol[s];
+        const solve::Fe3dGyroSolution& g = sol[s];
         ++out.points;
         out.certified_points += g.certified ? 1 : 0;
         out.refined_roots += g.enriched;
@@ -162,7 +162,7 @@ CampbellResult campbell_solid_sweep(const models::Fe3dMatrices& m, const Campbel
 
 namespace ew::analysis {
 
-void put_solid_campbell(io::MatFile& f, const CampbellResult& r, const models::Fe3dMatrices& m) {
+void put_fe3d_campbell(io::MatFile& f, const CampbellResult& r, const models::Fe3dMatrices& m) {
     f.set("model", std::string("fe3d"));
     put_campbell_roots(f, r);
     f.set("stiffening", std::string(models::to_string(m.stiffening)));

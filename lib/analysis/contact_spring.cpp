@@ -39,7 +39,7 @@ std::vector<ContactDirection> section_contact_directions(const mesh::SectionMesh
     return d;
 }
 
-std::vector<ContactDirection> solid_contact_directions(const mesh::SolidMesh& m, const ContactSpring& s) {
+std::vector<ContactDirection> fe3d_contact_directions(const mesh::SolidMesh& m, const ContactSpring& s) {
     check(s);
     std::vector<ContactDirection> d;
     const mesh::FixedPoint p = mesh::solid_contact_point(m);

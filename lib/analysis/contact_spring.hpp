@@ -39,7 +39,7 @@ struct ContactDirection {
 // (normal, then lateral if k_t > 0); the lateral sign from the node's z.
 std::vector<ContactDirection> section_contact_directions(const mesh::SectionMesh& m, const ContactSpring& s);
 // The 3-D mesh's contact node at theta = 0 (a single wheel's; DataError for a mesh with none).
-std::vector<ContactDirection> solid_contact_directions(const mesh::SolidMesh& m, const ContactSpring& s);
+std::vector<ContactDirection> fe3d_contact_directions(const mesh::SolidMesh& m, const ContactSpring& s);
 
 // The Hertz spring of the built-in contact: rolling radius R0 and the tread's transverse
 // curvature at the section's contact node, a rail head of `rail_head_radius`, rail steel

@@ -11,7 +11,7 @@
 namespace ew::analysis {
 
 std::vector<HarmonicShare> harmonic_content(const CampbellRoot& r, double Omega, bool rotating,
-                                            const SolidModeLabeller& labeller, double floor) {
+                                            const Fe3dModeLabeller& labeller, double floor) {
     if (r.x.size() == 0) throw UsageError("harmonic content: the root's mode shape was not kept");
     const Eigen::VectorXd E = labeller.energy_by_harmonic(r.x, r.xi);
     const int N = labeller.sectors();
@@ -34,7 +34,7 @@ std::vector<HarmonicShare> harmonic_content(const CampbellRoot& r, double Omega,
 
 std::string harmonic_content_tsv(const CampbellResult& r, const mesh::SolidMesh& mesh, const models::Material& material) {
     using io::text::fmt;
-    const SolidModeLabeller labeller(mesh, material);
+    const Fe3dModeLabeller labeller(mesh, material);
     const bool rotating = r.frame == Frame::Rotating;
     std::ostringstream out;
     out << "speed_kmh\tomega_rad_s\troot\th\tdirection\tfreq_hz\tharmonic\tweight\tfixed_freq_hz\tfixed_direction\n";

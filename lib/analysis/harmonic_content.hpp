@@ -28,7 +28,7 @@ struct HarmonicShare {
 // The shares of root `r` (its shape r.x + i r.xi must be kept: CampbellSpec::keep_vectors),
 // largest first, down to `floor`; Omega is the speed and `rotating` the frame of r.
 std::vector<HarmonicShare> harmonic_content(const CampbellRoot& r, double Omega, bool rotating,
-                                            const SolidModeLabeller& labeller, double floor = kContentFloor);
+                                            const Fe3dModeLabeller& labeller, double floor = kContentFloor);
 
 // One row per root and harmonic share: speed_kmh omega_rad_s root h direction freq_hz
 // harmonic weight fixed_freq_hz fixed_direction (root: 1-based at its speed, in the order of

@@ -32,7 +32,7 @@ constexpr double kStandingTol = 1e-6;
 
 }  // namespace
 
-struct SolidModeLabeller::Impl {
+struct Fe3dModeLabeller::Impl {
     mesh::SectionMesh section;
     int N = 0;                             // sectors = stations
     int S = 0;                             // section nodes
@@ -76,7 +76,7 @@ void section_masses(const mesh::SectionMesh& sec, io::SparseReal& M, Eigen::Vect
 // section's mirror node: the 3-D node with that section node at that angle (stations and
 // H20 mid-angles both, in half-sector steps; an axis node is the only one of its section
 // node).
-std::vector<int> solid_mirror(const mesh::SolidMesh& mesh, const WheelsetParts& parts) {
+std::vector<int> fe3d_mirror(const mesh::SolidMesh& mesh, const WheelsetParts& parts) {
     const int n = mesh.num_nodes();
     const double step = std::numbers::pi / mesh.sectors;  // half a sector
     auto key = [&](int a) { return std::pair<int, long>(mesh.node_section[a], std::lround(mesh.node_theta[a] / step)); };
@@ -100,7 +100,7 @@ std::vector<int> solid_mirror(const mesh::SolidMesh& mesh, const WheelsetParts& 
 
 }  // namespace
 
-SolidModeLabeller::SolidModeLabeller(const mesh::SolidMesh& mesh, const models::Material& material)
+Fe3dModeLabeller::Fe3dModeLabeller(const mesh::SolidMesh& mesh, const models::Material& material)
     : impl_(std::make_unique<Impl>()) {
     Impl& I = *impl_;
     I.section = mesh.section;
@@ -177,17 +177,17 @@ SolidModeLabeller::SolidModeLabeller(const mesh::SolidMesh& mesh, const models::
     per_density.E = material.E / material.rho;
     per_density.rho = 1.0;
     I.axi = std::make_unique<AxiModeLabeller>(I.section, I.M, per_density);
-    if (const WheelsetParts* parts = I.axi->wheelset()) I.mirror = solid_mirror(mesh, *parts);
+    if (const WheelsetParts* parts = I.axi->wheelset()) I.mirror = fe3d_mirror(mesh, *parts);
 }
 
-const WheelsetParts* SolidModeLabeller::wheelset() const { return impl_->axi->wheelset(); }
-const std::vector<int>& SolidModeLabeller::mirror() const { return impl_->mirror; }
+const WheelsetParts* Fe3dModeLabeller::wheelset() const { return impl_->axi->wheelset(); }
+const std::vector<int>& Fe3dModeLabeller::mirror() const { return impl_->mirror; }
 
-SolidModeLabeller::~SolidModeLabeller() = default;
-SolidModeLabeller::SolidModeLabeller(SolidModeLabeller&&) noexcept = default;
+Fe3dModeLabeller::~Fe3dModeLabeller() = default;
+Fe3dModeLabeller::Fe3dModeLabeller(Fe3dModeLabeller&&) noexcept = default;
 
 // Kinetic energy per harmonic row (up to the common factor 1 / N^2 of Parseval).
-Eigen::VectorXd SolidModeLabeller::row_energy(const Eigen::MatrixXcd& F) const {
+Eigen::VectorXd Fe3dModeLabeller::row_energy(const Eigen::MatrixXcd& F) const {
     const Impl& I = *impl_;
     Eigen::VectorXd E = Eigen::VectorXd::Zero(I.N);
     for (int s = 0; s < I.S; ++s)
@@ -195,9 +195,9 @@ Eigen::VectorXd SolidModeLabeller::row_energy(const Eigen::MatrixXcd& F) const {
     return E;
 }
 
-int SolidModeLabeller::sectors() const { return impl_->N; }
+int Fe3dModeLabeller::sectors() const { return impl_->N; }
 
-Eigen::VectorXd SolidModeLabeller::energy_by_harmonic(const Eigen::VectorXd& xr, const Eigen::VectorXd& xi) const {
+Eigen::VectorXd Fe3dModeLabeller::energy_by_harmonic(const Eigen::VectorXd& xr, const Eigen::VectorXd& xi) const {
     Eigen::VectorXd E = row_energy(ring_transform(xr, xi));
     const double total = E.sum();
     if (total > 0) E /= total;
@@ -206,7 +206,7 @@ Eigen::VectorXd SolidModeLabeller::energy_by_harmonic(const Eigen::VectorXd& xr,
 
 // Cylindrical components around every ring, then one FFT per ring: column 3 s + c of the
 // result holds F_h(s, c) = sum_k u_c(s, theta_k) e^{-i h theta_k} at row h mod N.
-Eigen::MatrixXcd SolidModeLabeller::ring_transform(const Eigen::VectorXd& xr, const Eigen::VectorXd& xi) const {
+Eigen::MatrixXcd Fe3dModeLabeller::ring_transform(const Eigen::VectorXd& xr, const Eigen::VectorXd& xi) const {
     const Impl& I = *impl_;
     if (xr.size() != I.dofs)
         throw DataError("mode: " + std::to_string(xr.size()) + " entries for " + std::to_string(I.dofs) +
@@ -240,8 +240,8 @@ Eigen::MatrixXcd SolidModeLabeller::ring_transform(const Eigen::VectorXd& xr, co
     return F;
 }
 
-SolidModeLabel SolidModeLabeller::label(const Eigen::VectorXd& xr, const Eigen::VectorXd& xi, double freq_hz,
-                                        double rigid_hz) const {
+Fe3dModeLabel Fe3dModeLabeller::label(const Eigen::VectorXd& xr, const Eigen::VectorXd& xi, double freq_hz,
+                                      double rigid_hz) const {
     const Impl& I = *impl_;
     const int N = I.N, S = I.S;
     const Eigen::MatrixXcd F = ring_transform(xr, xi);
@@ -256,7 +256,7 @@ SolidModeLabel SolidModeLabeller::label(const Eigen::VectorXd& xr, const Eigen::
         const double e = (row(h) == row(-h)) ? E[row(h)] : E[row(h)] + E[row(-h)];
         if (e > best_e) best = h, best_e = e;
     }
-    SolidModeLabel out;
+    Fe3dModeLabel out;
     out.h_fraction = total > 0 ? best_e / total : 0.0;
 
     // Sign, and the section field W of harmonic +|h| in the axi convention

@@ -25,7 +25,7 @@
 
 namespace ew::analysis {
 
-struct SolidModeLabel {
+struct Fe3dModeLabel {
     // Dominant harmonic. For a complex (travelling) mode q(x) e^{-i omega t} the sign says
     // which way the wave exp(i(h theta - omega t)) travels: h > 0 towards +theta. For a
     // real (standing) mode the +h and -h contents are equal and h >= 0 is reported.
@@ -45,18 +45,18 @@ struct SolidModeLabel {
 // still M-orthonormal. X: the cluster's M-orthonormal columns.
 void split_rigid_cluster(const mesh::SolidMesh& mesh, const io::SparseReal& M, Eigen::MatrixXd& X);
 
-class SolidModeLabeller {
+class Fe3dModeLabeller {
 public:
     // Precomputes the ring index tables and the section's lumped (axisymmetric) mass (and,
     // for a wheelset, its parts' stiffness: `material`). DataError if the mesh is not
     // exactly cyclic.
-    SolidModeLabeller(const mesh::SolidMesh& mesh, const models::Material& material);
-    ~SolidModeLabeller();
-    SolidModeLabeller(SolidModeLabeller&&) noexcept;
+    Fe3dModeLabeller(const mesh::SolidMesh& mesh, const models::Material& material);
+    ~Fe3dModeLabeller();
+    Fe3dModeLabeller(Fe3dModeLabeller&&) noexcept;
 
     // x: Cartesian DOFs 3a + {x, y, z}, real part and imaginary part (xi empty or zero for
     // a real mode). freq_hz decides Rigid (|freq| < rigid_hz) as for the axi labels.
-    SolidModeLabel label(const Eigen::VectorXd& xr, const Eigen::VectorXd& xi, double freq_hz, double rigid_hz) const;
+    Fe3dModeLabel label(const Eigen::VectorXd& xr, const Eigen::VectorXd& xi, double freq_hz, double rigid_hz) const;
 
     // The share of the shape's kinetic energy (the lumped section masses above) in each
     // harmonic row j = h mod N_s of the ring transform (content exp(i h theta)), summing to 1

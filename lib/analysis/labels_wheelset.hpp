@@ -106,7 +106,7 @@ void split_mirror_cluster(const std::vector<int>& mirror, const io::SparseReal& 
 // them M-orthonormal; columns with a distinct eigenvalue are untouched. `mirror`: the
 // mirror image of each node, whose DOFs are 3a + {0, 1, 2} with the axial one last (the
 // section's V_z, the solid's u_z: the one the mirror flips): WheelsetParts::mirror for a
-// section, solid_mirror for its 3-D mesh.
+// section, fe3d_mirror for its 3-D mesh.
 void split_mirror_clusters(const std::vector<int>& mirror, const io::SparseReal& M, const Eigen::VectorXd& lambda,
                            Eigen::MatrixXd& X, double rel_tol = 1e-6);
 

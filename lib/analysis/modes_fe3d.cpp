@@ -16,7 +16,7 @@
 
 namespace ew::analysis {
 
-SolidModes solid_modes(const models::Fe3dMatrices& m, double fmax_hz, int threads, int count) {
+Fe3dModes fe3d_modes(const models::Fe3dMatrices& m, double fmax_hz, int threads, int count) {
     const double wmax = units::hz_to_rad(fmax_hz);
     // The solver is one opaque call (Sturm count, factorisation, Lanczos): a stage whose
     // clock keeps running, so a person sees it is alive.
@@ -29,20 +29,20 @@ SolidModes solid_modes(const models::Fe3dMatrices& m, double fmax_hz, int thread
     solving.finish();
     const solve::SymModesTimes times = sm.times;
     const auto t0 = std::chrono::steady_clock::now();
-    SolidModes out = label_solid_modes(m, std::move(sm), fmax_hz, count, threads);
+    Fe3dModes out = label_fe3d_modes(m, std::move(sm), fmax_hz, count, threads);
     out.times = times;
     out.labelling_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     return out;
 }
 
-SolidModes label_solid_modes(const models::Fe3dMatrices& m, solve::SymModes sm, double fmax_hz, int count, int threads) {
-    SolidModes out;
+Fe3dModes label_fe3d_modes(const models::Fe3dMatrices& m, solve::SymModes sm, double fmax_hz, int count, int threads) {
+    Fe3dModes out;
     out.fmax_hz = count > 0 && sm.lambda.size() ? units::rad_to_hz(std::sqrt(std::max(0.0, sm.lambda.maxCoeff()))) : fmax_hz;
     out.sturm_count = sm.sturm_count;
     out.X = std::move(sm.X);
     const int k = static_cast<int>(sm.lambda.size());
     out.modes.resize(k);
-    SolidModeLabeller labeller(m.mesh, m.material);
+    Fe3dModeLabeller labeller(m.mesh, m.material);
     // A wheelset's coincident modes (its two wheels' h >= 2 modes: the split is below
     // round-off) as mirror-parity vectors, as Model 3's are.
     if (labeller.wheelset()) split_mirror_clusters(labeller.mirror(), m.M, sm.lambda, out.X);
@@ -76,7 +76,7 @@ SolidModes label_solid_modes(const models::Fe3dMatrices& m, solve::SymModes sm, 
     const Eigen::VectorXd none;
     Progress labelling("modes: labelling", k);
     parallel_for(k, threads, [&](int i, int) {
-        SolidMode& md = out.modes[i];
+        Fe3dMode& md = out.modes[i];
         md.column = i;
         md.freq_hz = units::rad_to_hz(std::sqrt(std::max(0.0, sm.lambda[i])));
         md.label = labeller.label(out.X.col(i), none, md.freq_hz, kRigidHz);
@@ -85,7 +85,7 @@ SolidModes label_solid_modes(const models::Fe3dMatrices& m, solve::SymModes sm, 
     // Pairs: neighbours in frequency with the same |h| >= 1 (rigid modes excluded: their
     // frequencies are round-off).
     for (int i = 0; i + 1 < k; ++i) {
-        SolidMode &a = out.modes[i], &b = out.modes[i + 1];
+        Fe3dMode &a = out.modes[i], &b = out.modes[i + 1];
         if (a.pair >= 0 || a.label.label.family == Family::Rigid || a.label.h == 0) continue;
         if (std::abs(a.label.h) != std::abs(b.label.h)) continue;
         if (std::abs(a.freq_hz - b.freq_hz) > kPairRelTol * std::max(a.freq_hz, b.freq_hz)) continue;
@@ -95,13 +95,13 @@ SolidModes label_solid_modes(const models::Fe3dMatrices& m, solve::SymModes sm, 
     return out;
 }
 
-void put_solid_modes(io::MatFile& f, const SolidModes& modes, const models::Fe3dMatrices& m) {
+void put_fe3d_modes(io::MatFile& f, const Fe3dModes& modes, const models::Fe3dMatrices& m) {
     const Eigen::Index k = static_cast<Eigen::Index>(modes.modes.size());
     std::vector<ModeTableRow> rows;
     std::vector<std::int64_t> pair;
     Eigen::MatrixXd purity(k, 1);
     for (Eigen::Index i = 0; i < k; ++i) {
-        const SolidMode& md = modes.modes[i];
+        const Fe3dMode& md = modes.modes[i];
         rows.push_back({md.label.h, md.freq_hz, md.label.label, md.pair >= 0 ? 2 : 1});
         pair.push_back(md.pair + 1);
         purity(i, 0) = md.label.h_fraction;
@@ -117,11 +117,11 @@ void put_solid_modes(io::MatFile& f, const SolidModes& modes, const models::Fe3d
     mesh::put_solid_mesh(f, m.mesh, "mesh_");
 }
 
-std::string solid_modes_tsv(const SolidModes& modes) {
+std::string fe3d_modes_tsv(const Fe3dModes& modes) {
     std::ostringstream s;
     // A wheelset's table adds the wheels' parity, as Model 3's does (a single wheel's stays).
     const bool wheelset = std::any_of(modes.modes.begin(), modes.modes.end(),
-                                      [](const SolidMode& md) { return md.label.label.wheels != Wheels::None; });
+                                      [](const Fe3dMode& md) { return md.label.label.wheels != Wheels::None; });
     s << "mode\tfreq_hz\th\tnc\tfamily\tmultiplicity\tpair\th_fraction" << (wheelset ? "\twheels\n" : "\n");
     char f[64], p[64];
     int i = 1;

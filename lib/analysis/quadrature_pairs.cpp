@@ -16,7 +16,7 @@ namespace ew::analysis {
 // pair of a +-h eigenspace is in quadrature); so do the halves of a pair split by a small
 // perturbation, whose standing shapes are still cos and sin of h theta.
 models::ModalMatrices pair_quadrature_partners(models::ModalMatrices out, int threads) {
-    const SolidModeLabeller labeller(out.mesh, out.material);
+    const Fe3dModeLabeller labeller(out.mesh, out.material);
     const int k = static_cast<int>(out.modes.size());
     std::vector<std::vector<int>> candidates(k);
     for (int a = 0; a < k; ++a) {
@@ -42,7 +42,7 @@ models::ModalMatrices pair_quadrature_partners(models::ModalMatrices out, int th
     std::vector<int> signed_h(tasks.size(), 0);
     parallel_for(static_cast<int>(tasks.size()), threads, [&](int t, int) {
         const auto [a, b] = tasks[t];
-        const SolidModeLabel l = labeller.label(out.Phi.col(a), out.Phi.col(b), std::max(out.modes[a].freq_hz, 1.0), 0.0);
+        const Fe3dModeLabel l = labeller.label(out.Phi.col(a), out.Phi.col(b), std::max(out.modes[a].freq_hz, 1.0), 0.0);
         if (std::abs(l.h) == out.modes[a].h && l.sign_fraction > 0.9) signed_h[t] = l.h > 0 ? 1 : -1;
     });
     for (size_t t = 0; t < tasks.size(); ++t) {

@@ -13,7 +13,7 @@ namespace ew::analysis {
 
 ModesResult modes(const models::Matrices& m, double fmax_hz, int threads, int count) {
     if (const auto* axi = std::get_if<models::AxiMatrices>(&m)) return axi_modes(*axi, fmax_hz, threads, count);
-    if (const auto* fe3d = std::get_if<models::Fe3dMatrices>(&m)) return solid_modes(*fe3d, fmax_hz, threads, count);
+    if (const auto* fe3d = std::get_if<models::Fe3dMatrices>(&m)) return fe3d_modes(*fe3d, fmax_hz, threads, count);
     throw UsageError("modes does not apply to " + models::title(models::model_of(m)) +
                      ": its modes are the basis it was reduced on");
 }
@@ -25,19 +25,19 @@ const char* modes_units(models::Model m) {
 
 void put_modes(io::MatFile& f, const ModesResult& r, const models::Matrices& m) {
     if (const auto* axi = std::get_if<AxiModes>(&r)) return put_axi_modes(f, *axi, std::get<models::AxiMatrices>(m));
-    put_solid_modes(f, std::get<SolidModes>(r), std::get<models::Fe3dMatrices>(m));
+    put_fe3d_modes(f, std::get<Fe3dModes>(r), std::get<models::Fe3dMatrices>(m));
 }
 
 std::string modes_tsv(const ModesResult& r) {
     if (const auto* axi = std::get_if<AxiModes>(&r)) return axi_modes_tsv(*axi);
-    return solid_modes_tsv(std::get<SolidModes>(r));
+    return fe3d_modes_tsv(std::get<Fe3dModes>(r));
 }
 
 std::string modes_summary(const ModesResult& r) {
     return std::visit(
         [](const auto& x) {
             std::string s = std::to_string(x.modes.size()) + " modes below " + io::text::fmt("%.6g Hz", x.fmax_hz);
-            if constexpr (std::is_same_v<std::decay_t<decltype(x)>, SolidModes>) {
+            if constexpr (std::is_same_v<std::decay_t<decltype(x)>, Fe3dModes>) {
                 s += " (Sturm count " + std::to_string(x.sturm_count) + ")";
                 const solve::SymModesTimes& t = x.times;
                 if (t.solves > 0) {
@@ -56,10 +56,10 @@ std::string modes_summary(const ModesResult& r) {
         r);
 }
 
-CampbellResult campbell(const models::Matrices& m, const CampbellSpec& spec, const SolidCampbellOptions& fe3d) {
+CampbellResult campbell(const models::Matrices& m, const CampbellSpec& spec, const Fe3dCampbellOptions& fe3d) {
     switch (models::model_of(m)) {
         case models::Model::Axi: return campbell_axi(std::get<models::AxiMatrices>(m), spec);
-        case models::Model::Fe3d: return campbell_solid(std::get<models::Fe3dMatrices>(m), spec, fe3d);
+        case models::Model::Fe3d: return campbell_fe3d(std::get<models::Fe3dMatrices>(m), spec, fe3d);
         case models::Model::Modal: return campbell_modal(std::get<models::ModalMatrices>(m), spec);
     }
     return {};
@@ -102,7 +102,7 @@ std::string campbell_summary(const CampbellResult& r, const models::Matrices& m,
 void put_campbell_of(io::MatFile& f, const CampbellResult& r, const models::Matrices& m, double coupling_tol) {
     switch (models::model_of(m)) {
         case models::Model::Axi: return put_campbell(f, r, std::get<models::AxiMatrices>(m));
-        case models::Model::Fe3d: return put_solid_campbell(f, r, std::get<models::Fe3dMatrices>(m));
+        case models::Model::Fe3d: return put_fe3d_campbell(f, r, std::get<models::Fe3dMatrices>(m));
         case models::Model::Modal: return put_modal_campbell(f, r, std::get<models::ModalMatrices>(m), coupling_tol);
     }
 }
@@ -118,18 +118,18 @@ const models::Material& material_of(const models::Matrices& m) {
 }
 
 CampbellResult campbell_on_track(models::Matrices& m, const CampbellSpec& spec, const ContactSpring& s,
-                                 const SolidCampbellOptions& fe3d) {
+                                 const Fe3dCampbellOptions& fe3d) {
     CampbellResult r;
     if (auto* axi = std::get_if<models::AxiMatrices>(&m)) {
         if (spec.full_solver)
             throw UsageError("--full does not apply to the wheel on the track (Model 3 is solved coupled)");
         r = campbell_axi_on_track(*axi, spec, section_contact_directions(axi->mesh, s));
     } else if (auto* solid = std::get_if<models::Fe3dMatrices>(&m)) {
-        add_contact(*solid, solid_contact_directions(solid->mesh, s));
-        r = campbell_solid(*solid, spec, fe3d);
+        add_contact(*solid, fe3d_contact_directions(solid->mesh, s));
+        r = campbell_fe3d(*solid, spec, fe3d);
     } else {
         auto& modal = std::get<models::ModalMatrices>(m);
-        add_contact(modal, solid_contact_directions(modal.mesh, s));
+        add_contact(modal, fe3d_contact_directions(modal.mesh, s));
         CampbellSpec one = spec;
         one.coupling_tol = 0;
         r = campbell_modal(modal, one);

@@ -98,7 +98,7 @@ struct DistributedGyroSolver::Impl {
     DistributedFe3d km;  // K and M (owned: destroyed with it)
     Mat Ks = nullptr, G = nullptr;
     Vec vin = nullptr, vout = nullptr;  // arrays placed per product
-    solve::SolidGyroOptions opt;
+    solve::Fe3dGyroOptions opt;
     bool ks_symmetric = true;
     const io::SparseReal* M0 = nullptr;
     Factor kshift, mass;
@@ -212,7 +212,7 @@ struct DistributedGyroSolver::Impl {
         if (d(0, 0) > 0) x /= std::sqrt(d(0, 0));
     }
 
-    // As SolidGyroscopicSolver::Impl::estimate, every inner product summed over the ranks.
+    // As Fe3dGyroscopicSolver::Impl::estimate, every inner product summed over the ranks.
     double estimate(double Omega, Cplx omega, const Eigen::VectorXcd& x, Eigen::VectorXcd& r, Cplx* rayleigh,
                     bool* double_root = nullptr) const {
         const Eigen::VectorXd xr = x.real(), xi = x.imag();
@@ -341,7 +341,7 @@ struct DistributedGyroSolver::Impl {
 };
 
 DistributedGyroSolver::DistributedGyroSolver(MPI_Comm comm, const DistributedGyroMatrices& m,
-                                             const solve::SolidGyroOptions& opt, bool ks_symmetric, const io::SparseReal* M0)
+                                             const solve::Fe3dGyroOptions& opt, bool ks_symmetric, const io::SparseReal* M0)
     : impl_(std::make_unique<Impl>()) {
     Impl& s = *impl_;
     s.comm = comm;
@@ -402,11 +402,11 @@ DistributedGyroSolver::~DistributedGyroSolver() = default;
 
 Eigen::Index DistributedGyroSolver::basis_size() const { return impl_->base.V.cols(); }
 
-solve::SolidGyroSolution DistributedGyroSolver::solve(double Omega) const {
+solve::Fe3dGyroSolution DistributedGyroSolver::solve(double Omega) const {
     const Impl& s = *impl_;
-    const solve::SolidGyroOptions& opt = s.opt;
+    const solve::Fe3dGyroOptions& opt = s.opt;
     DistributedReduced red = s.base;
-    solve::SolidGyroSolution out;
+    solve::Fe3dGyroSolution out;
     for (int round = 0;; ++round) {
         // The reduced roots on rank 0, broadcast.
         Eigen::VectorXcd omega;
@@ -456,7 +456,7 @@ solve::SolidGyroSolution DistributedGyroSolver::solve(double Omega) const {
             }
             from_rank0(s.comm, N);
             for (Eigen::Index j = 0; j < N.cols(); ++j) {
-                solve::SolidGyroRoot root;
+                solve::Fe3dGyroRoot root;
                 root.omega = 0.0;
                 Eigen::VectorXcd x = (red.V * N.col(j)).cast<Cplx>();
                 s.m_normalise(x);
@@ -467,7 +467,7 @@ solve::SolidGyroSolution DistributedGyroSolver::solve(double Omega) const {
             }
         }
         for (Eigen::Index k : positive) {
-            solve::SolidGyroRoot root;
+            solve::Fe3dGyroRoot root;
             root.omega = omega[k];
             root.gap = std::numeric_limits<double>::infinity();
             for (Eigen::Index j = 0; j < nr; ++j)
@@ -500,7 +500,7 @@ solve::SolidGyroSolution DistributedGyroSolver::solve(double Omega) const {
         out.enriched += static_cast<int>(Wn.cols());
         s.extend(red, Wn);
     }
-    std::stable_sort(out.roots.begin(), out.roots.end(), [](const solve::SolidGyroRoot& a, const solve::SolidGyroRoot& b) {
+    std::stable_sort(out.roots.begin(), out.roots.end(), [](const solve::Fe3dGyroRoot& a, const solve::Fe3dGyroRoot& b) {
         return a.omega.real() < b.omega.real();
     });
     if (opt.sturm && s.ks_symmetric) {

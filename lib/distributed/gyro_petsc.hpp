@@ -36,12 +36,12 @@ class DistributedGyroSolver {
 public:
     // Collective. `M0` is rank 0's whole M (the roots' shapes are normalised with it there,
     // as the serial solver does), nullptr elsewhere; `ks_symmetric` as rank 0 found it.
-    DistributedGyroSolver(MPI_Comm comm, const DistributedGyroMatrices& m, const solve::SolidGyroOptions& opt,
+    DistributedGyroSolver(MPI_Comm comm, const DistributedGyroMatrices& m, const solve::Fe3dGyroOptions& opt,
                           bool ks_symmetric, const io::SparseReal* M0);
     ~DistributedGyroSolver();
-    // Collective. Rank 0: as SolidGyroscopicSolver::solve, the shapes gathered (whole
+    // Collective. Rank 0: as Fe3dGyroscopicSolver::solve, the shapes gathered (whole
     // length); the other ranks: the counts and flags only, no roots.
-    solve::SolidGyroSolution solve(double Omega) const;
+    solve::Fe3dGyroSolution solve(double Omega) const;
     Eigen::Index basis_size() const;
 
 private:

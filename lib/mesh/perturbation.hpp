@@ -5,7 +5,7 @@
 //
 // Only coordinates move: elements, node_section, node_theta, sectors and the node sets
 // stay those of the perfect mesh, so the modes are still named by harmonic
-// (analysis::SolidModeLabeller reads the structure, not the coordinates). Each node is
+// (analysis::Fe3dModeLabeller reads the structure, not the coordinates). Each node is
 // moved from its section position (z, r) and its angle node_theta, so the mesh keeps the
 // exact C_k symmetry of cos(k theta) when N_sectors is a multiple of k. With another N the
 // wheel is still a k-lobed wheel, but its sampling of cos(k theta) is not invariant under

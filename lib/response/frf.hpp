@@ -19,7 +19,7 @@
 //    resonances: given the 3-D matrices of the basis, it is added at the points,
 //        R = E_r^T [(K - s M)^{-1} - Phi diag(1 / (omega_j^2 - s)) Phi^T] E_f,   s < 0 small,
 //    (the residual flexibility of the mode-acceleration method, at rest).
-//  Model 1 (frf_solid): the sparse 3-D system solved at every frequency (a reference for
+//  Model 1 (frf_fe3d): the sparse 3-D system solved at every frequency (a reference for
 //    small meshes; at the paper's size use Model 2 of the same mesh).
 #pragma once
 #include "models/matrices_axi.hpp"
@@ -56,6 +56,6 @@ FrfResult frf_axi(const models::AxiMatrices& m, const FrfSpec& spec);
 // `full`: the fe3d matrices the basis was computed from (their K and M), for the residual
 // flexibility; nullptr: the basis alone.
 FrfResult frf_modal(const models::ModalMatrices& m, const FrfSpec& spec, const models::Fe3dMatrices* full = nullptr);
-FrfResult frf_solid(const models::Fe3dMatrices& m, const FrfSpec& spec);
+FrfResult frf_fe3d(const models::Fe3dMatrices& m, const FrfSpec& spec);
 
 }  // namespace ew::response

@@ -117,7 +117,7 @@ FrfResult begin_result(const char* model, const FrfSpec& spec) {
     return r;
 }
 
-void locate_solid_points(FrfResult& r, const mesh::SolidMesh& m, const FrfSpec& spec) {
+void locate_fe3d_points(FrfResult& r, const mesh::SolidMesh& m, const FrfSpec& spec) {
     r.response_point = spec.point ? mesh::locate_in_solid(m, (*spec.point)(0), (*spec.point)(1), (*spec.point)(2))
                                   : mesh::solid_contact_point(m);
     r.force_point = spec.force_point

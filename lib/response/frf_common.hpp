@@ -44,7 +44,7 @@ void sort_resonances(std::vector<Resonance>& r);
 FrfResult begin_result(const char* model, const FrfSpec& spec);
 // The response and force points of `spec` on a 3-D mesh (default: the nominal contact point;
 // the force point defaults to the response point).
-void locate_solid_points(FrfResult& r, const mesh::SolidMesh& m, const FrfSpec& spec);
+void locate_fe3d_points(FrfResult& r, const mesh::SolidMesh& m, const FrfSpec& spec);
 
 // NumericalError naming the first frequency and term that is not finite (an undamped
 // resonance hit exactly, a singular system).

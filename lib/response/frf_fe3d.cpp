@@ -22,7 +22,7 @@ using SparseC = Eigen::SparseMatrix<Cplx, Eigen::ColMajor, int>;
 constexpr Eigen::Index kMaxDirectDofs = 60000;
 }  // namespace
 
-FrfResult frf_solid(const models::Fe3dMatrices& m, const FrfSpec& spec) {
+FrfResult frf_fe3d(const models::Fe3dMatrices& m, const FrfSpec& spec) {
     FrfResult r = begin_result("fe3d", spec);
     models::require_frame(m.asymmetry, "fixed", "frf on fe3d matrices");
     const Eigen::Index n = m.K.rows();
@@ -39,8 +39,8 @@ FrfResult frf_solid(const models::Fe3dMatrices& m, const FrfSpec& spec) {
         throw UsageError(
             "frf on fe3d matrices at speed: material damping acts at w + h Omega harmonic by harmonic, which the "
             "3-D matrices do not separate; use --damping none here, or Model 2 / Model 3 for damped receptances at speed");
-    locate_solid_points(r, m.mesh, spec);
-    const Eigen::MatrixXd Ef = solid_point_vectors(r.force_point, n), Er = solid_point_vectors(r.response_point, n);
+    locate_fe3d_points(r, m.mesh, spec);
+    const Eigen::MatrixXd Ef = fe3d_point_vectors(r.force_point, n), Er = fe3d_point_vectors(r.response_point, n);
     const std::vector<double> freqs = spec.frequencies_hz.empty() ? frequency_grid(spec.grid, {}) : spec.frequencies_hz;
     require_frequency_memory(freqs.size(), 0);
     const auto N = static_cast<Eigen::Index>(freqs.size());

@@ -119,9 +119,9 @@ FrfResult frf_modal(const models::ModalMatrices& m, const FrfSpec& spec, const m
     if (!spec.harmonics.empty()) throw UsageError("frf --harmonics is for Model 3; Model 2 sums its whole basis");
     if (spec.basis_fmax_hz > 0)
         throw UsageError("frf --basis-fmax is for Model 3; Model 2's basis is that of its modal matrices");
-    locate_solid_points(r, m.mesh, spec);
+    locate_fe3d_points(r, m.mesh, spec);
     const Eigen::Index n = m.Phi.rows();
-    const Eigen::MatrixXd Ef = solid_point_vectors(r.force_point, n), Er = solid_point_vectors(r.response_point, n);
+    const Eigen::MatrixXd Ef = fe3d_point_vectors(r.force_point, n), Er = fe3d_point_vectors(r.response_point, n);
     const Eigen::MatrixXd PEf = m.Phi.transpose() * Ef;
     const Eigen::MatrixXd PEr = m.Phi.transpose() * Er;
     const Eigen::Matrix3d residual = full ? residual_flexibility(m, *full, Ef, Er) : Eigen::Matrix3d::Zero();

@@ -27,7 +27,7 @@ namespace {
 
 using Cplx = std::complex<double>;
 using SparseC = Eigen::SparseMatrix<Cplx, Eigen::ColMajor, int>;
-constexpr Eigen::Index kHillMaxDirectDofs = 60000;  // as frf_solid: the direct solve is a check
+constexpr Eigen::Index kHillMaxDirectDofs = 60000;  // as frf_fe3d: the direct solve is a check
 
 // The ring of nodes a point of the mesh lies on: the 3-D nodes of its section node, by
 // angle, equally spaced (beta_a = beta_0 + 2 pi a / Nr).

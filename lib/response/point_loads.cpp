@@ -4,7 +4,7 @@
 
 namespace ew::response {
 
-Eigen::MatrixXd solid_point_vectors(const mesh::FixedPoint& p, Eigen::Index n) {
+Eigen::MatrixXd fe3d_point_vectors(const mesh::FixedPoint& p, Eigen::Index n) {
     const double c = std::cos(p.theta), s = std::sin(p.theta);
     Eigen::Matrix3d dirs;  // columns r, t, z in Cartesian components
     dirs << c, -s, 0, s, c, 0, 0, 0, 1;

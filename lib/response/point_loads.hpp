@@ -9,6 +9,6 @@ namespace ew::response {
 
 // n x 3: columns radial (cos, sin, 0), tangential (-sin, cos, 0), axial (0, 0, 1) at the
 // point's theta, weighted by its shape functions.
-Eigen::MatrixXd solid_point_vectors(const mesh::FixedPoint& p, Eigen::Index n);
+Eigen::MatrixXd fe3d_point_vectors(const mesh::FixedPoint& p, Eigen::Index n);
 
 }  // namespace ew::response

@@ -50,7 +50,7 @@ Eigen::MatrixXd inner(const Eigen::MatrixXd& U, const Eigen::MatrixXd& Y, int th
 }  // namespace
 
 // The reduced model on basis V (M-orthonormal): the projections of K, G, Ks. (Outside the
-// anonymous namespace: SolidGyroscopicSolver::Impl, of external linkage, holds one.)
+// anonymous namespace: Fe3dGyroscopicSolver::Impl, of external linkage, holds one.)
 struct Fe3dReducedModel {
     Eigen::MatrixXd V, Kr, Gr, Ksr;
 };
@@ -77,7 +77,7 @@ Eigen::MatrixXd orthonormal_complement(const Eigen::MatrixXd& V, Eigen::MatrixXd
 
 // Appends the columns W (already M-orthonormal and orthogonal to red.V) and their
 // projections, using the symmetry of K, the skewness of G and Ks^T for the cross blocks.
-void extend(Fe3dReducedModel& red, const Eigen::MatrixXd& W, const SolidGyroMatrices& m, bool ks_symmetric, int threads) {
+void extend(Fe3dReducedModel& red, const Eigen::MatrixXd& W, const Fe3dGyroMatrices& m, bool ks_symmetric, int threads) {
     const Eigen::Index m0 = red.V.cols(), p = W.cols(), m1 = m0 + p;
     auto grow = [&](Eigen::MatrixXd& R, const io::SparseReal& A, int sym) {
         // sym: +1 symmetric, -1 skew (W^T A V = sym (V^T A W)^T), 0 general (needs A^T W).
@@ -146,16 +146,16 @@ int hermitian_negatives(const io::SparseReal& A, const io::SparseReal& B) {
     return neg / 2;
 }
 
-struct SolidGyroscopicSolver::Impl {
-    SolidGyroMatrices m;
-    SolidGyroOptions opt;
+struct Fe3dGyroscopicSolver::Impl {
+    Fe3dGyroMatrices m;
+    Fe3dGyroOptions opt;
     bool ks_symmetric = true;
     Fe3dReducedModel base;
     SparseCholesky kshift;  // K - sigma M, for the correction vectors
     SparseCholesky mass;    // M, for the residual norms
     double sigma = 0;
 
-    void check(const SolidGyroMatrices& mm) const {
+    void check(const Fe3dGyroMatrices& mm) const {
         const Eigen::Index n = mm.K->rows();
         for (const io::SparseReal* A : {mm.K, mm.Ks, mm.G, mm.M})
             if (A->rows() != n || A->cols() != n) throw DataError("the 3-D model's matrices differ in size");
@@ -214,7 +214,7 @@ struct SolidGyroscopicSolver::Impl {
     }
 };
 
-SolidGyroscopicSolver::SolidGyroscopicSolver(const SolidGyroMatrices& m, const SolidGyroOptions& opt)
+Fe3dGyroscopicSolver::Fe3dGyroscopicSolver(const Fe3dGyroMatrices& m, const Fe3dGyroOptions& opt)
     : impl_(std::make_unique<Impl>()) {
     Impl& s = *impl_;
     s.m = m;
@@ -243,15 +243,15 @@ SolidGyroscopicSolver::SolidGyroscopicSolver(const SolidGyroMatrices& m, const S
     extend(s.base, orthonormal_complement(s.base.V, std::move(F), *m.M, opt.threads), m, s.ks_symmetric, opt.threads);
 }
 
-SolidGyroscopicSolver::~SolidGyroscopicSolver() = default;
+Fe3dGyroscopicSolver::~Fe3dGyroscopicSolver() = default;
 
-Eigen::Index SolidGyroscopicSolver::basis_size() const { return impl_->base.V.cols(); }
+Eigen::Index Fe3dGyroscopicSolver::basis_size() const { return impl_->base.V.cols(); }
 
-SolidGyroSolution SolidGyroscopicSolver::solve(double Omega) const {
+Fe3dGyroSolution Fe3dGyroscopicSolver::solve(double Omega) const {
     const Impl& s = *impl_;
-    const SolidGyroOptions& opt = s.opt;
+    const Fe3dGyroOptions& opt = s.opt;
     Fe3dReducedModel red = s.base;  // enriched locally: speeds stay independent (and parallel)
-    SolidGyroSolution out;
+    Fe3dGyroSolution out;
     for (int round = 0;; ++round) {
         Eigen::VectorXcd omega;
         Eigen::MatrixXcd Z;
@@ -286,7 +286,7 @@ SolidGyroSolution SolidGyroscopicSolver::solve(double Omega) const {
                 return std::abs(es.eigenvalues()[p]) < std::abs(es.eigenvalues()[q]);
             });
             for (size_t j = 0; j < zeros.size(); ++j) {
-                SolidGyroRoot root;
+                Fe3dGyroRoot root;
                 root.omega = 0.0;
                 root.x = (red.V * es.eigenvectors().col(nearest[j])).cast<Cplx>();
                 detail::normalise_mode(root.x, *s.m.M);
@@ -296,7 +296,7 @@ SolidGyroSolution SolidGyroscopicSolver::solve(double Omega) const {
             }
         }
         for (Eigen::Index k : positive) {
-            SolidGyroRoot root;
+            Fe3dGyroRoot root;
             root.omega = omega[k];
             root.gap = std::numeric_limits<double>::infinity();
             for (Eigen::Index j = 0; j < nr; ++j)
@@ -335,7 +335,7 @@ SolidGyroSolution SolidGyroscopicSolver::solve(double Omega) const {
         extend(red, Wn, s.m, s.ks_symmetric, 1);
     }
     std::stable_sort(out.roots.begin(), out.roots.end(),
-                     [](const SolidGyroRoot& a, const SolidGyroRoot& b) { return a.omega.real() < b.omega.real(); });
+                     [](const Fe3dGyroRoot& a, const Fe3dGyroRoot& b) { return a.omega.real() < b.omega.real(); });
     if (opt.sturm && s.ks_symmetric) {
         const double w = opt.omega_max;
         io::SparseReal A = *s.m.K + (Omega * Omega) * *s.m.Ks - (w * w) * *s.m.M;

@@ -28,14 +28,14 @@
 
 namespace ew::solve {
 
-struct SolidGyroMatrices {
+struct Fe3dGyroMatrices {
     const io::SparseReal* K = nullptr;
     const io::SparseReal* Ks = nullptr;
     const io::SparseReal* G = nullptr;  // skew
     const io::SparseReal* M = nullptr;
 };
 
-struct SolidGyroOptions {
+struct Fe3dGyroOptions {
     double omega_max = 0;                  // band of interest [rad/s]
     double basis_factor = 2.0;             // non-rotating modes up to basis_factor * omega_max
     double rel_tol = 1e-6;                 // wanted relative accuracy of each root (error estimate)
@@ -45,28 +45,28 @@ struct SolidGyroOptions {
     int threads = 1;                       // for the basis projections (deterministic: column blocks)
 };
 
-struct SolidGyroRoot {
+struct Fe3dGyroRoot {
     std::complex<double> omega;  // Re = frequency >= 0 [rad/s], Im = growth rate [1/s]
     Eigen::VectorXcd x;          // M-normalised, phase: largest entry real positive
     double error_estimate = 0;   // [rad/s], from the full model's residual
     double gap = 0;              // to the nearest other root of the reduced model [rad/s]
 };
 
-struct SolidGyroSolution {
-    std::vector<SolidGyroRoot> roots;  // 0 <= Re omega < omega_max, ascending
-    int found_count = 0;               // reduced roots with |Re omega| < omega_max, both signs, zeros included
-    int sturm_count = -1;              // the same count by inertia (-1: not counted)
+struct Fe3dGyroSolution {
+    std::vector<Fe3dGyroRoot> roots;  // 0 <= Re omega < omega_max, ascending
+    int found_count = 0;              // reduced roots with |Re omega| < omega_max, both signs, zeros included
+    int sturm_count = -1;             // the same count by inertia (-1: not counted)
     bool certified = false;
     int enriched = 0;          // basis vectors added by residual correction at this speed
     double max_rel_error = 0;  // largest error_estimate / max(|omega|, zero_band)
 };
 
-class SolidGyroscopicSolver {
+class Fe3dGyroscopicSolver {
 public:
-    SolidGyroscopicSolver(const SolidGyroMatrices& m, const SolidGyroOptions& opt);
-    ~SolidGyroscopicSolver();
+    Fe3dGyroscopicSolver(const Fe3dGyroMatrices& m, const Fe3dGyroOptions& opt);
+    ~Fe3dGyroscopicSolver();
     // Safe to call from several threads at once (factorisation calls are serialised).
-    SolidGyroSolution solve(double Omega) const;
+    Fe3dGyroSolution solve(double Omega) const;
     Eigen::Index basis_size() const;
 
 private:

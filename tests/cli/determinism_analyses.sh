@@ -42,7 +42,7 @@ four_runs orbits_axi tsv orbits --roots 1:8 --tsv -i c_axi.mat
 four_runs orbits_f3 tsv orbits --roots 7:8 --point 0.07,0.4265,90 --tsv -i c_f3.mat
 four_runs frf_axi mat frf --speed 100 --f 200:2000 --ppd 40 -i axi.mat
 four_runs frf_modal tsv frf --speed 100 --f 200:2000 --ppd 40 --tsv -i mm.mat
-four_runs frf_solid tsv frf --damping hysteretic --eta 2e-3 --freq 300,700,1100 --tsv -i f3.mat
+four_runs frf_fe3d tsv frf --damping hysteretic --eta 2e-3 --freq 300,700,1100 --tsv -i f3.mat
 four_runs shapes_f3 vtu modeshapes --modes 7:10 -i m.mat
 four_runs shapes_axi glb modeshapes --sectors 24 --modes 1:6 -i ma.mat
 four_runs shapes_campbell vtu modeshapes --modes 5:8 -i c_f3.mat

@@ -97,7 +97,7 @@ TEST(ContactCampbell, TwoModeVeeringGapIsTwoKPhiPhi) {
         models::ModalMatrices m = two_modes(phi_i, phi_j);
         analysis::ContactSpring s;
         s.normal = k;
-        analysis::add_contact(m, analysis::solid_contact_directions(m.mesh, s));
+        analysis::add_contact(m, analysis::fe3d_contact_directions(m.mesh, s));
         // The free diagonals with the spring's own shifts cross where
         // w1^2 + k phi_i^2 + 4 O^2 = w2^2 + k phi_j^2 - 4 O^2: there the gap is smallest.
         const double w1 = units::hz_to_rad(1000), w2 = units::hz_to_rad(1100);
@@ -240,8 +240,8 @@ TEST(ContactCampbell, Model2OnItsWholeBasisIsModel1OnTheTrack) {
     s.normal = 1e9;
     s.lateral = 3e8;
     s.angle = 0.2;
-    analysis::add_contact(f, analysis::solid_contact_directions(f.mesh, s));
-    analysis::add_contact(mm, analysis::solid_contact_directions(mm.mesh, s));
+    analysis::add_contact(f, analysis::fe3d_contact_directions(f.mesh, s));
+    analysis::add_contact(mm, analysis::fe3d_contact_directions(mm.mesh, s));
     const double Om = 150.0, fmax = 6000;
     analysis::CampbellSpec cs = spec({Om}, fmax);
     cs.coupling_tol = 0;

@@ -49,9 +49,9 @@ std::vector<double> in_plane_share(const models::ModalMatrices& m, const io::Spa
 // The Model 2 matrices on every mode below fmax of the mesh's own modes.
 models::ModalMatrices modal_of(const mesh::SolidMesh& solid, double fmax_hz, std::vector<double>* share = nullptr) {
     const models::Fe3dMatrices f = models::assemble_fe3d(solid, kSteel, models::Stiffening::Prestress, 2);
-    const analysis::SolidModes sm = analysis::solid_modes(f, fmax_hz, 2);
+    const analysis::Fe3dModes sm = analysis::fe3d_modes(f, fmax_hz, 2);
     io::MatFile mf = io::make_container("modes", "SI", {"modes", "test"}, nullptr);
-    analysis::put_solid_modes(mf, sm, f);
+    analysis::put_fe3d_modes(mf, sm, f);
     const models::ModalBasis b = models::get_modal_basis(mf, "test");
     models::ModalMatrices m =
         analysis::pair_quadrature_partners(models::assemble_modal(f, b, models::select_below(b, fmax_hz), 2), 2);

@@ -77,7 +77,7 @@ std::map<Key, double> elastic(const CampbellResult& r) {
 const CampbellResult& solid_result(Stiffening st) {
     static std::map<Stiffening, CampbellResult> cache;
     auto it = cache.find(st);
-    if (it == cache.end()) it = cache.emplace(st, analysis::campbell_solid(models_for(st).solid, spec())).first;
+    if (it == cache.end()) it = cache.emplace(st, analysis::campbell_fe3d(models_for(st).solid, spec())).first;
     return it->second;
 }
 
@@ -147,7 +147,7 @@ TEST(Fe3dRotating, RigidMotionsTranslationsSpinAndTheTiltWhirl) {
 
 TEST(Fe3dRotating, PaperStiffeningIsSolvedButNotCertified) {
     const Models& m = models_for(Stiffening::Paper);
-    CampbellResult s = analysis::campbell_solid(m.solid, spec());
+    CampbellResult s = analysis::campbell_fe3d(m.solid, spec());
     CampbellResult a = analysis::campbell_axi(m.axi, spec());
     EXPECT_EQ(s.certified_points, 0);  // Ks = B1 - B2 is not symmetric: no inertia argument
     auto fs = elastic(s), fa = elastic(a);
@@ -163,7 +163,7 @@ TEST(Fe3dRotating, PaperStiffeningIsSolvedButNotCertified) {
 TEST(Fe3dRotating, SameResultWhateverTheThreadCount) {
     const Models& m = models_for(Stiffening::Prestress);
     const CampbellResult& one = solid_result(Stiffening::Prestress);
-    CampbellResult two = analysis::campbell_solid(m.solid, spec(2));
+    CampbellResult two = analysis::campbell_fe3d(m.solid, spec(2));
     ASSERT_EQ(one.roots.size(), two.roots.size());
     for (size_t k = 0; k < one.roots.size(); ++k) {
         EXPECT_EQ(one.roots[k].omega, two.roots[k].omega);

@@ -230,9 +230,9 @@ const models::Fe3dMatrices& solid() {
 // Model 2 on the 3-D modes below 6 kHz (three times the band compared).
 const models::ModalMatrices& modal() {
     static const models::ModalMatrices m = [] {
-        const analysis::SolidModes sm = analysis::solid_modes(solid(), 6000, 2);
+        const analysis::Fe3dModes sm = analysis::fe3d_modes(solid(), 6000, 2);
         io::MatFile f = io::make_container("modes", "SI", {"modes", "test"}, nullptr);
-        analysis::put_solid_modes(f, sm, solid());
+        analysis::put_fe3d_modes(f, sm, solid());
         const models::ModalBasis b = models::get_modal_basis(f, "test");
         return analysis::pair_quadrature_partners(models::assemble_modal(solid(), b, models::select_below(b, 6000), 2), 2);
     }();
@@ -253,7 +253,7 @@ TEST(FrfModels, Model1AndModel2AgreeWithModel3OnTheSameSection) {
         s.point = kRim;
         s.force_point = force;
         const FrfResult m3 = response::frf_axi(axi_to_12(), s);
-        const FrfResult m1 = response::frf_solid(solid(), s);
+        const FrfResult m1 = response::frf_fe3d(solid(), s);
         s.method = FrfMethod::Reduced;
         const FrfResult m2 = response::frf_modal(modal(), s);
         const FrfResult m2r = response::frf_modal(modal(), s, &solid());

@@ -52,12 +52,12 @@ models::ModalBasis whole_basis(const models::Fe3dMatrices& m) {
     b.mesh = m.mesh;
     b.X = es.eigenvectors();
     // Labelled as `modes` labels them (Model 2 names its roots from its basis' labels).
-    const analysis::SolidModeLabeller labeller(m.mesh, kSteel);
+    const analysis::Fe3dModeLabeller labeller(m.mesh, kSteel);
     for (Eigen::Index i = 0; i < b.X.cols(); ++i) {
         models::ModalBasisMode md;
         md.number = static_cast<int>(i + 1);
         md.freq_hz = units::rad_to_hz(std::sqrt(std::max(0.0, es.eigenvalues()[i])));
-        const analysis::SolidModeLabel l = labeller.label(b.X.col(i), Eigen::VectorXd(), md.freq_hz, analysis::kRigidHz);
+        const analysis::Fe3dModeLabel l = labeller.label(b.X.col(i), Eigen::VectorXd(), md.freq_hz, analysis::kRigidHz);
         md.h = std::abs(l.h);
         md.nc = l.label.nc;
         md.family = l.label.family;
@@ -227,7 +227,7 @@ TEST(ModalModel, LabelsAgreeWithTheSolidCampbell) {
     analysis::CampbellSpec s = spec300(6000);
     s.rel_tol = 1e-6;
     const auto a = analysis::campbell_modal(r, s);
-    const auto c = analysis::campbell_solid(m, s);
+    const auto c = analysis::campbell_fe3d(m, s);
     ASSERT_EQ(a.roots.size(), c.roots.size());
     EXPECT_EQ(a.certified_points, 1);
     // The rigid zeros' shapes are any basis of the null space (Model 2 takes the rigid
@@ -300,9 +300,9 @@ TEST(ModalModel, ConvergesToModel1AsTheBasisGrows) {
 
 TEST(ModalModel, BasisSelectionKeepsPairsWhole) {
     const auto& m = tiny(Stiffening::Prestress);
-    const analysis::SolidModes sm = analysis::solid_modes(m, 5000, 1);
+    const analysis::Fe3dModes sm = analysis::fe3d_modes(m, 5000, 1);
     io::MatFile f = io::make_container("modes", "SI", {"modes", "test"}, nullptr);
-    analysis::put_solid_modes(f, sm, m);
+    analysis::put_fe3d_modes(f, sm, m);
     const models::ModalBasis b = models::get_modal_basis(f, "test");
     ASSERT_EQ(b.modes.size(), sm.modes.size());
     int p = -1;

@@ -68,9 +68,9 @@ analysis::CampbellSpec spec(std::vector<double> kmh, double fmax, double rel_tol
 }
 
 // The basis as `modes` makes it and `assemble --model modal` reads it: through the container.
-models::ModalBasis basis_of(const analysis::SolidModes& sm, const models::Fe3dMatrices& m) {
+models::ModalBasis basis_of(const analysis::Fe3dModes& sm, const models::Fe3dMatrices& m) {
     io::MatFile f = io::make_container("modes", "SI", {"modes", "test"}, nullptr);
-    analysis::put_solid_modes(f, sm, m);
+    analysis::put_fe3d_modes(f, sm, m);
     return models::get_modal_basis(f, "test");
 }
 
@@ -118,7 +118,7 @@ TEST(ModalVsAxi, EveryAxiBranchBelowFmaxIsInModel2WithItsLabels) {
                                                          Stiffening::Prestress, models::Kinematics::Exact, 2);
     const auto f3 = branches(analysis::campbell_axi(axi, spec({0.0, kHighKmh}, kFmax)));
     // The basis is Model 1 at rest: its modes to 2.5 x fmax.
-    const analysis::SolidModes sm = analysis::solid_modes(m, 2.5 * kFmax, 2);
+    const analysis::Fe3dModes sm = analysis::fe3d_modes(m, 2.5 * kFmax, 2);
     // The mesh's own discretisation, Model 1 against Model 3 per branch: at rest its modes
     // (each 3-D pair once, as the forward wave of Model 3's pair), at speed its Campbell
     // roots (the speed changes the 3-D-vs-axi difference: 0.37 -> 0.62 % for h = 7 here).
@@ -135,7 +135,7 @@ TEST(ModalVsAxi, EveryAxiBranchBelowFmaxIsInModel2WithItsLabels) {
             if (h > 0) f1[{0, h, analysis::kBackward, fam, nc, rank[{h, fam, nc}] - 1}] = md.freq_hz;
         }
         analysis::CampbellSpec s1 = spec({kHighKmh}, 1.1 * kFmax, 1e-6);
-        for (const auto& [k, f] : branches(analysis::campbell_solid(m, s1, {false}))) {
+        for (const auto& [k, f] : branches(analysis::campbell_fe3d(m, s1, {false}))) {
             Key k1 = k;
             std::get<0>(k1) = 1;
             f1[k1] = f;
@@ -187,9 +187,9 @@ TEST(ModalVsAxi, Model2ConvergesToModel1AsBasisModesAreAdded) {
     const models::Fe3dMatrices m = models::assemble_fe3d(mesh::revolve(sec, 24), kSteel, Stiffening::Prestress, 2);
     const auto s = spec({kHighKmh}, kFmax, 1e-10);
     // Model 1 to 1e-10, far below the truncation errors measured here.
-    const auto f1 = branches(analysis::campbell_solid(m, s));
+    const auto f1 = branches(analysis::campbell_fe3d(m, s));
     ASSERT_GE(f1.size(), 15u);
-    const models::ModalBasis b = basis_of(analysis::solid_modes(m, 4 * kFmax, 2), m);
+    const models::ModalBasis b = basis_of(analysis::fe3d_modes(m, 4 * kFmax, 2), m);
     auto s2 = s;
     s2.fmax_hz = 1.1 * kFmax;
     std::vector<double> worst_of, total_of;
@@ -238,12 +238,12 @@ TEST(ModalVsAxi, EveryModeOfATinyMeshReproducesModel1ToRoundOff) {
     ASSERT_LT(n, 600);
     Eigen::GeneralizedSelfAdjointEigenSolver<Eigen::MatrixXd> es(Eigen::MatrixXd(m.K), Eigen::MatrixXd(m.M));
     ASSERT_EQ(es.info(), Eigen::Success);
-    analysis::SolidModes sm;
+    analysis::Fe3dModes sm;
     sm.X = es.eigenvectors();
     sm.fmax_hz = units::rad_to_hz(std::sqrt(es.eigenvalues().maxCoeff()));
-    const analysis::SolidModeLabeller labeller(m.mesh, kSteel);
+    const analysis::Fe3dModeLabeller labeller(m.mesh, kSteel);
     for (Eigen::Index i = 0; i < n; ++i) {
-        analysis::SolidMode md;
+        analysis::Fe3dMode md;
         md.column = i;
         md.freq_hz = units::rad_to_hz(std::sqrt(std::max(0.0, es.eigenvalues()[i])));
         md.label = labeller.label(sm.X.col(i), Eigen::VectorXd(), md.freq_hz, analysis::kRigidHz);
@@ -263,11 +263,11 @@ TEST(ModalVsAxi, EveryModeOfATinyMeshReproducesModel1ToRoundOff) {
         analysis::pair_quadrature_partners(models::assemble_modal(m, b, models::select_below(b, INFINITY), 2), 2);
     ASSERT_EQ(r.size(), n);  // the whole space
     // Model 1's own solver, converged to 1e-9 (on this mesh a tighter rel_tol, 1e-10 and
-    // below, makes campbell_solid report spurious zero roots at rest); band: the lower 15 % of the
+    // below, makes campbell_fe3d report spurious zero roots at rest); band: the lower 15 % of the
     // spectrum, 170 modes (its reduced basis, modes to 2 x fmax, stays short of all n).
     const double fmax = 0.15 * sm.fmax_hz;
     const auto s = spec({0.0, kHighKmh}, fmax, 1e-9);
-    const CampbellResult c1 = analysis::campbell_solid(m, s);
+    const CampbellResult c1 = analysis::campbell_fe3d(m, s);
     const CampbellResult c2 = analysis::campbell_modal(r, s);
     // Every root, labels aside (the rigid ones' zeros too): the same sorted frequencies.
     double worst = 0;

@@ -311,7 +311,7 @@ TEST(CampbellOrbits, TravellingWaveInModels1And2And3) {
     f3.mesh = m;
     f3.M = scaled_identity(n, 1.0 / kSectors);
     io::MatFile c1;
-    analysis::put_solid_campbell(c1, r, f3);
+    analysis::put_fe3d_campbell(c1, r, f3);
 
     analysis::OrbitSelection sel;
     sel.roots = {1, 2, 3};

@@ -207,7 +207,7 @@ TEST(Perturbation, StructureUnchangedAndJacobiansPositiveAtTheBounds) {
             EXPECT_GT((m.nodes - m0.nodes).cwiseAbs().maxCoeff(), 0.0);
             for (int e = 0; e < m.num_elements(); ++e) ASSERT_GT(mesh::hex_min_jacobian_det(m, e), 0.0) << e;
             // The labeller still accepts it (it reads the structure).
-            EXPECT_NO_THROW(analysis::SolidModeLabeller(m, models::Material{}));
+            EXPECT_NO_THROW(analysis::Fe3dModeLabeller(m, models::Material{}));
         }
         // Beyond the bounds, and too many lobes for the sectors: refused, naming the option.
         mesh::SolidMesh m = m0;
@@ -280,12 +280,12 @@ struct Pair {
 std::vector<Pair> harmonic_pairs(const mesh::SolidMesh& m, int count) {
     const models::Fe3dMatrices f = models::assemble_fe3d(m, models::Material{}, models::Stiffening::None, 1);
     const solve::SymModes s = solve::first_modes(f.K, f.M, count);
-    const analysis::SolidModeLabeller lab(m, models::Material{});
+    const analysis::Fe3dModeLabeller lab(m, models::Material{});
     std::map<int, std::vector<double>> by_h;
     for (Eigen::Index j = 0; j < s.lambda.size(); ++j) {
         const double hz = std::sqrt(std::max(s.lambda[j], 0.0)) / (2 * std::numbers::pi);
         if (hz < 1.0) continue;  // rigid
-        const analysis::SolidModeLabel l = lab.label(s.X.col(j), Eigen::VectorXd(), hz, 1.0);
+        const analysis::Fe3dModeLabel l = lab.label(s.X.col(j), Eigen::VectorXd(), hz, 1.0);
         if (l.h != 0 && 2 * std::abs(l.h) != m.sectors) by_h[std::abs(l.h)].push_back(hz);  // N/2: no pair
     }
     std::vector<Pair> out;

@@ -42,8 +42,8 @@ const mesh::SectionMesh& section() {
 
 struct Models {
     models::Fe3dMatrices f3;
-    io::MatFile solid_modes, axi_modes, axi_campbell;
-    analysis::SolidModes sm;
+    io::MatFile fe3d_modes, axi_modes, axi_campbell;
+    analysis::Fe3dModes sm;
 };
 
 const Models& fixture() {
@@ -51,8 +51,8 @@ const Models& fixture() {
         Models r;
         const mesh::SolidMesh solid = mesh::revolve(section(), kSectors);
         r.f3 = models::assemble_fe3d(solid, models::Material{}, models::Stiffening::None, 1);
-        r.sm = analysis::solid_modes(r.f3, 0, 1, 40);
-        analysis::put_solid_modes(r.solid_modes, r.sm, r.f3);
+        r.sm = analysis::fe3d_modes(r.f3, 0, 1, 40);
+        analysis::put_fe3d_modes(r.fe3d_modes, r.sm, r.f3);
         const models::AxiMatrices am = models::assemble_axi(section(), models::Material{}, {0, 1, 2, 3},
                                                             models::Stiffening::None, models::Kinematics::Exact, 1);
         analysis::put_axi_modes(r.axi_modes, analysis::axi_modes(am, 0, 1, 3), am);
@@ -93,11 +93,11 @@ TEST(ShapeFields, Model1ModesAreTheColumnsOfX) {
     const Models& m = fixture();
     analysis::ShapeSelection sel;
     sel.numbers = {9, 7};
-    const analysis::ShapeSet s = analysis::shape_fields(m.solid_modes, sel);
+    const analysis::ShapeSet s = analysis::shape_fields(m.fe3d_modes, sel);
     ASSERT_EQ(s.shapes.size(), 2u);
     EXPECT_EQ(s.model, "fe3d");
     EXPECT_EQ(s.mesh.num_nodes(), m.f3.mesh.num_nodes());
-    const Eigen::MatrixXd& X = m.solid_modes.dense("X");
+    const Eigen::MatrixXd& X = m.fe3d_modes.dense("X");
     for (size_t j = 0; j < 2; ++j) {
         const auto& f = s.shapes[j];
         const int col = sel.numbers[j] - 1;
@@ -200,15 +200,15 @@ TEST(ShapeFields, Model3RootsRevolvedAreModel1Waves) {
 
 TEST(ShapeFields, BadSelections) {
     const Models& m = fixture();
-    EXPECT_THROW(analysis::shape_fields(m.solid_modes, {{41}, 0, 72}), UsageError);
-    EXPECT_THROW(analysis::shape_fields(m.solid_modes, {{0}, 0, 72}), UsageError);
-    EXPECT_THROW(analysis::shape_fields(m.solid_modes, {{}, 2, 72}), DataError);  // no root_track
+    EXPECT_THROW(analysis::shape_fields(m.fe3d_modes, {{41}, 0, 72}), UsageError);
+    EXPECT_THROW(analysis::shape_fields(m.fe3d_modes, {{0}, 0, 72}), UsageError);
+    EXPECT_THROW(analysis::shape_fields(m.fe3d_modes, {{}, 2, 72}), DataError);  // no root_track
     // More than kMaxShapes shapes in one file: refused, naming --modes.
     io::MatFile many;
-    for (const auto& v : m.solid_modes.variables())
+    for (const auto& v : m.fe3d_modes.variables())
         if (v.name != "X" && v.name != "freq_hz" && v.name != "h" && v.name != "family") many.set(v.name, v.value);
     const int n = analysis::kMaxShapes + 1;
-    const Eigen::MatrixXd& X = m.solid_modes.dense("X");
+    const Eigen::MatrixXd& X = m.fe3d_modes.dense("X");
     many.set("X", Eigen::MatrixXd(X.col(6).replicate(1, n)));
     many.set("freq_hz", Eigen::MatrixXd(Eigen::MatrixXd::Constant(n, 1, 100.0)));
     many.set("h", io::IntArray::column(std::vector<std::int64_t>(n, 2)));
@@ -220,7 +220,7 @@ TEST(ShapeFields, BadSelections) {
         EXPECT_NE(std::string(e.what()).find("--modes"), std::string::npos) << e.what();
     }
     EXPECT_EQ(analysis::shape_fields(many, {{1, 201}, 0, 72}).shapes.size(), 2u);
-    io::MatFile no_x = m.solid_modes;
+    io::MatFile no_x = m.fe3d_modes;
     io::MatFile stripped;
     for (const auto& v : no_x.variables())
         if (v.name != "X") stripped.set(v.name, v.value);
@@ -274,7 +274,7 @@ void check_targets(const aiScene* sc, const analysis::ShapeSet& s) {
 }  // namespace
 
 TEST(GltfMorph, TargetsReadBackByAssimp) {
-    analysis::ShapeSet s = analysis::shape_fields(fixture().solid_modes, {{7, 8, 12}, 0, 72});
+    analysis::ShapeSet s = analysis::shape_fields(fixture().fe3d_modes, {{7, 8, 12}, 0, 72});
     analysis::normalise_shapes(s, 0.02);
     const auto targets = analysis::morph_targets(s, 0.0);
     // .glb: one blob.

@@ -2,7 +2,7 @@
 // answers: a free solid steel cylinder (radius 0.08 m, length 1 m) against the
 // Timoshenko beam (bending, h = 1) and the exact torsion frequencies n c_t / (2 L)
 // (h = 0), and both it and a thin solid disk against the axisymmetric model (Model 3) on
-// the same section. The harmonic of each 3-D mode comes from SolidModeLabeller, which
+// the same section. The harmonic of each 3-D mode comes from Fe3dModeLabeller, which
 // must read the axis nodes' motion as h = 0 (u_z) and h = 1 (lateral) content.
 #include "analysis/modes_axi.hpp"
 #include "analysis/labels_fe3d.hpp"
@@ -80,12 +80,12 @@ struct Mode3D {
     double tangential;  // share of |u|^2 along e_theta (unweighted)
 };
 
-std::vector<Mode3D> solid_modes(const mesh::SectionMesh& sec, int sectors, double fmax) {
+std::vector<Mode3D> fe3d_modes(const mesh::SectionMesh& sec, int sectors, double fmax) {
     const mesh::SolidMesh m = mesh::revolve(sec, sectors);
     const auto A = models::assemble_fe3d(m, kSteel, models::Stiffening::Prestress);
     const double lmax = std::pow(2 * kPi * fmax, 2);
     const auto modes = solve::lowest_modes(A.K, A.M, lmax);
-    const analysis::SolidModeLabeller labeller(m, kSteel);
+    const analysis::Fe3dModeLabeller labeller(m, kSteel);
     std::vector<Mode3D> out;
     for (Eigen::Index i = 0; i < modes.lambda.size(); ++i) {
         const double f = std::sqrt(std::max(0.0, modes.lambda(i))) / (2 * kPi);
@@ -136,7 +136,7 @@ double worst(const std::vector<double>& a, const std::vector<double>& b, size_t 
 TEST(SolidCylinder3D, BendingTorsionAgainstTimoshenkoTheExactTorsionAndTheAxiModel) {
     const auto sec = mesh::structured_rectangle({0.0, kLength, 0.0, kRadius}, 16, 2, mesh::ElementType::Q8);
     const double fmax = 3400;  // torsion 1-2, axial 1, bending 1-3
-    const auto modes = solid_modes(sec, 24, fmax);
+    const auto modes = fe3d_modes(sec, 24, fmax);
     const auto h = by_harmonic(modes);
     ASSERT_TRUE(h.count(0) && h.count(1));
 
@@ -182,7 +182,7 @@ TEST(SolidCylinder3D, ThinSolidDiskAgainstTheAxiModel) {
     const double fmax = 1500;
     // 48 sectors: the sectors' angular interpolation costs ~ (h dtheta)^4 (h = 3: 1.05e-2
     // with 24 sectors, 9e-4 with 48), the wedges around the axis nothing measurable.
-    const auto h3 = by_harmonic(solid_modes(sec, 48, fmax));
+    const auto h3 = by_harmonic(fe3d_modes(sec, 48, fmax));
     const auto axi = axi_by_harmonic(sec, {0, 1, 2, 3}, fmax);
     int compared = 0;
     for (int k : {0, 1, 2, 3}) {

@@ -83,13 +83,13 @@ void expect_same_label(const analysis::ModeLabel& a, const analysis::ModeLabel& 
     EXPECT_NEAR(a.frac_z, b.frac_z, 1e-9) << what;
 }
 
-class SolidLabels : public ::testing::TestWithParam<mesh::SolidType> {};
+class Fe3dLabels : public ::testing::TestWithParam<mesh::SolidType> {};
 
 }  // namespace
 
-TEST_P(SolidLabels, StandingHarmonicOfAnyOrientation) {
+TEST_P(Fe3dLabels, StandingHarmonicOfAnyOrientation) {
     const auto m = solid(GetParam(), 16);
-    const analysis::SolidModeLabeller L(m, kSteel);
+    const analysis::Fe3dModeLabeller L(m, kSteel);
     const Eigen::VectorXd v = section_vector(m.section, {1, 1, 1});
     const auto want = axi_label(m.section, v, 500.0);
     for (int h : {1, 2, 3, 5, 8}) {
@@ -114,9 +114,9 @@ TEST_P(SolidLabels, StandingHarmonicOfAnyOrientation) {
     }
 }
 
-TEST_P(SolidLabels, AxisymmetricFieldsAreHarmonicZero) {
+TEST_P(Fe3dLabels, AxisymmetricFieldsAreHarmonicZero) {
     const auto m = solid(GetParam(), 12);
-    const analysis::SolidModeLabeller L(m, kSteel);
+    const analysis::Fe3dModeLabeller L(m, kSteel);
     // h = 0 splits into (V_r, V_z) modes and torsion (V_t alone).
     auto [xr, xi] = cartesian(m, [](double z, double r, double) { return std::array<cd, 3>{f_r(z, r), 0.0, f_z(z, r)}; });
     auto got = L.label(xr, xi, 900.0, analysis::kRigidHz);
@@ -133,9 +133,9 @@ TEST_P(SolidLabels, AxisymmetricFieldsAreHarmonicZero) {
     expect_same_label(got.label, axi_label(m.section, section_vector(m.section, {0, 1, 0}), 900.0), "torsion");
 }
 
-TEST_P(SolidLabels, TravellingWavesAreSigned) {
+TEST_P(Fe3dLabels, TravellingWavesAreSigned) {
     const auto m = solid(GetParam(), 16);
-    const analysis::SolidModeLabeller L(m, kSteel);
+    const analysis::Fe3dModeLabeller L(m, kSteel);
     const auto want = axi_label(m.section, section_vector(m.section, {1, 1, 1}), 500.0);
     for (int h : {1, 3, 6}) {
         // Forward: q = T V e^{i h t}, so q e^{-i w t} = T V e^{i(h t - w t)} travels to +theta.
@@ -171,9 +171,9 @@ TEST_P(SolidLabels, TravellingWavesAreSigned) {
     }
 }
 
-TEST_P(SolidLabels, RigidMotions) {
+TEST_P(Fe3dLabels, RigidMotions) {
     const auto m = solid(GetParam(), 12);
-    const analysis::SolidModeLabeller L(m, kSteel);
+    const analysis::Fe3dModeLabeller L(m, kSteel);
     const int n = m.num_nodes();
     auto motion = [&](int which) {
         Eigen::VectorXd v = Eigen::VectorXd::Zero(3 * n);
@@ -210,9 +210,9 @@ TEST_P(SolidLabels, RigidMotions) {
     EXPECT_EQ(L.label(twist, {}, 1.0, analysis::kRigidHz).label.family, Family::Circumferential);
 }
 
-TEST_P(SolidLabels, MixtureGivesTheDominantHarmonicAndItsShare) {
+TEST_P(Fe3dLabels, MixtureGivesTheDominantHarmonicAndItsShare) {
     const auto m = solid(GetParam(), 16);
-    const analysis::SolidModeLabeller L(m, kSteel);
+    const analysis::Fe3dModeLabeller L(m, kSteel);
     // u_r = 2 cos 2t + cos 3t, uniform over the section: every ring has the energy split
     // 4 : 1 whatever the lumped weights.
     auto [xr, xi] = cartesian(m, [](double, double, double t) {
@@ -231,25 +231,25 @@ TEST_P(SolidLabels, MixtureGivesTheDominantHarmonicAndItsShare) {
     EXPECT_NEAR(got.h_fraction, 0.8, 1e-12);
 }
 
-TEST_P(SolidLabels, RefusesMeshesThatAreNotExactlyCyclic) {
+TEST_P(Fe3dLabels, RefusesMeshesThatAreNotExactlyCyclic) {
     const auto m = solid(GetParam(), 12);
-    EXPECT_NO_THROW(analysis::SolidModeLabeller(m, kSteel));
+    EXPECT_NO_THROW(analysis::Fe3dModeLabeller(m, kSteel));
     auto bad = m;
     bad.node_theta[m.num_nodes() / 2] += 1e-6;
-    EXPECT_THROW(analysis::SolidModeLabeller(bad, kSteel), DataError);
+    EXPECT_THROW(analysis::Fe3dModeLabeller(bad, kSteel), DataError);
     bad = m;
     bad.node_section[5] = bad.node_section[4];  // two nodes claim the same ring position
-    EXPECT_THROW(analysis::SolidModeLabeller(bad, kSteel), DataError);
+    EXPECT_THROW(analysis::Fe3dModeLabeller(bad, kSteel), DataError);
     bad = m;
     bad.node_section.pop_back();
-    EXPECT_THROW(analysis::SolidModeLabeller(bad, kSteel), DataError);
+    EXPECT_THROW(analysis::Fe3dModeLabeller(bad, kSteel), DataError);
     // Wrong-sized mode vectors are refused too.
-    const analysis::SolidModeLabeller L(m, kSteel);
+    const analysis::Fe3dModeLabeller L(m, kSteel);
     EXPECT_THROW(L.label(Eigen::VectorXd::Zero(3 * m.num_nodes() - 3), {}, 1.0, 0.01), DataError);
     EXPECT_THROW(L.label(Eigen::VectorXd::Zero(3 * m.num_nodes()), Eigen::VectorXd::Zero(3), 1.0, 0.01), DataError);
 }
 
-INSTANTIATE_TEST_SUITE_P(Types, SolidLabels, ::testing::Values(mesh::SolidType::H8, mesh::SolidType::H20),
+INSTANTIATE_TEST_SUITE_P(Types, Fe3dLabels, ::testing::Values(mesh::SolidType::H8, mesh::SolidType::H20),
                          [](const auto& i) { return std::string(mesh::to_string(i.param)); });
 
 // Model 1 modes of a revolved annulus against Model 3 on the same section. Without
@@ -274,11 +274,11 @@ void compare_with_axi(const mesh::Rectangle& rect, mesh::ElementType type, int n
     const auto axi = analysis::axi_modes(Ax, fmax, 1);
     const double w = units::hz_to_rad(fmax);
     const auto sm = solve::lowest_modes(A3.K, A3.M, w * w);
-    const analysis::SolidModeLabeller L(m, kSteel);
+    const analysis::Fe3dModeLabeller L(m, kSteel);
 
     struct Solid {
         double f;
-        analysis::SolidModeLabel lab;
+        analysis::Fe3dModeLabel lab;
     };
     std::vector<Solid> modes;
     int rigid = 0, pairs = 0;

@@ -468,7 +468,7 @@ TEST(WheelsetLabels, BrakeDiscModesAgainstTheClampedDisc) {
 TEST(WheelsetLabels, SolidMirrorSplitsAMixedPair) {
     const mesh::SolidMesh m = mesh::revolve(wheelset_mesh("standard", 80e-3), 6);
     const models::Material mat;
-    const analysis::SolidModeLabeller L(m, mat);
+    const analysis::Fe3dModeLabeller L(m, mat);
     ASSERT_NE(L.wheelset(), nullptr);
     const std::vector<int>& mir = L.mirror();
     ASSERT_EQ(static_cast<int>(mir.size()), m.num_nodes());

@@ -208,7 +208,7 @@ int main(int argc, char** argv) {
         }
         cli::refuse_past_burst(a, m, *std::max_element(cs.Omega.begin(), cs.Omega.end()), R);
         auto t0 = std::chrono::steady_clock::now();
-        analysis::SolidCampbellOptions so;
+        analysis::Fe3dCampbellOptions so;
         so.sturm = !a.flag("no-sturm");
         const analysis::CampbellResult r =
             on_track ? analysis::campbell_on_track(m, cs, spring, so) : analysis::campbell(m, cs, so);

@@ -121,13 +121,13 @@ int modes_rank0(int argc, char** argv, bool& job_sent) {
         job_sent = true;
         solve::SymModes sm = solve_modes(m.mesh, m.material, fmax);
         distributed::canonical_modes(sm, m.M);
-        const analysis::SolidModes modes = analysis::label_solid_modes(m, std::move(sm), fmax, 0, ctx.threads());
+        const analysis::Fe3dModes modes = analysis::label_fe3d_modes(m, std::move(sm), fmax, 0, ctx.threads());
         ctx.detail(analysis::modes_summary(analysis::ModesResult(modes)));
         if (ctx.args().flag("tsv")) {
-            ctx.write_text(analysis::solid_modes_tsv(modes));
+            ctx.write_text(analysis::fe3d_modes_tsv(modes));
             return;
         }
-        analysis::put_solid_modes(out, modes, m);
+        analysis::put_fe3d_modes(out, modes, m);
         ctx.write_container(out);
     });
 }
@@ -187,7 +187,7 @@ cli::Spec campbell_spec() {
 }
 
 // What every rank needs of the solve: the options (the matrices' rows follow the job).
-io::MatFile campbell_job(Eigen::Index n, const solve::SolidGyroOptions& opt, bool ks_symmetric) {
+io::MatFile campbell_job(Eigen::Index n, const solve::Fe3dGyroOptions& opt, bool ks_symmetric) {
     io::MatFile job;
     job.set("n", io::scalar_value(static_cast<double>(n)));
     job.set("omega_max", io::scalar_value(opt.omega_max));
@@ -243,13 +243,13 @@ int campbell_rank0(int argc, char** argv, bool& job_sent, bool& workers_waiting)
         cli::refuse_past_burst(a, mm, *std::max_element(cs.Omega.begin(), cs.Omega.end()), R);
         auto& m = std::get<models::Fe3dMatrices>(mm);
         models::require_frame(m.asymmetry, frame, "campbell");
-        // The eigenproblem's matrices as the serial campbell_solid takes them.
+        // The eigenproblem's matrices as the serial campbell_fe3d takes them.
         const bool rot = cs.frame == analysis::Frame::Rotating;
         models::RotatingFrameFe3d rf;
         if (rot) rf = models::rotating_frame(m);
         io::SparseReal& Ks = rot ? rf.Ks : m.Ks;
         io::SparseReal& G = rot ? rf.C : m.G;
-        solve::SolidGyroOptions opt;
+        solve::Fe3dGyroOptions opt;
         opt.omega_max = units::hz_to_rad(fmax);
         opt.basis_factor = cs.basis_factor;
         opt.rel_tol = cs.rel_tol;
@@ -274,10 +274,10 @@ int campbell_rank0(int argc, char** argv, bool& job_sent, bool& workers_waiting)
         basis.finish();
         dm = {};
         workers_waiting = true;
-        const analysis::CampbellResult r = analysis::campbell_solid_sweep(m, cs, solver.basis_size(), 1, [&](double Omega) {
+        const analysis::CampbellResult r = analysis::campbell_fe3d_sweep(m, cs, solver.basis_size(), 1, [&](double Omega) {
             announce_speed(Omega);
             workers_waiting = false;  // a failure in the solve is every rank's
-            solve::SolidGyroSolution g = solver.solve(Omega);
+            solve::Fe3dGyroSolution g = solver.solve(Omega);
             workers_waiting = true;
             char msg[160];
             std::snprintf(msg, sizeof msg, "Omega %.9g rad/s: Sturm count %d, roots found %d (both signs), basis %lld",
@@ -308,7 +308,7 @@ int campbell_worker() {
         std::optional<io::MatFile> job = distributed::receive_job(PETSC_COMM_WORLD, code);
         if (!job) return code;
         const auto n = static_cast<Eigen::Index>(job->scalar("n"));
-        solve::SolidGyroOptions opt;
+        solve::Fe3dGyroOptions opt;
         opt.omega_max = job->scalar("omega_max");
         opt.basis_factor = job->scalar("basis_factor");
         opt.rel_tol = job->scalar("rel_tol");

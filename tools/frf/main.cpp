@@ -175,8 +175,9 @@ int main(int argc, char** argv) {
         if (rotating && kind != "fe3d-matrices")
             throw UsageError("--frame rotating applies to fe3d matrices (Model 1) only, not to " + kind);
         if (kind == "fe3d-matrices" && a.given("basis-fmax") && !rotating)
-            throw UsageError("--basis-fmax applies to fe3d matrices with --frame rotating only (the fixed frame solves "
-                             "the 3-D system directly)");
+            throw UsageError(
+                "--basis-fmax applies to fe3d matrices with --frame rotating only (the fixed frame solves "
+                "the 3-D system directly)");
         if (kind == "modal-matrices" && fs.method == response::FrfMethod::Direct)
             throw UsageError("--method direct: Model 2 is its modal equations, solved as they are (omit --method)");
         if (axi) {
@@ -235,7 +236,7 @@ int main(int argc, char** argv) {
                                         advice);
             ctx.detail("Cholesky fill of K " + std::to_string(static_cast<long long>(lnz)) + " nonzeros: LU estimate " +
                        format_bytes(kLuBytesPerCholeskyNonzero * lnz));
-            r = response::frf_solid(m, fs);
+            r = response::frf_fe3d(m, fs);
         }
         const double dt = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
         char msg[300];

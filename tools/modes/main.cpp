@@ -64,6 +64,10 @@ int main(int argc, char** argv) {
         in = io::MatFile();  // the matrices are in m now: keep one copy at 3-D size
         const analysis::ModesResult modes = analysis::modes(m, fmax, ctx.threads(), count);
         ctx.detail(analysis::modes_summary(modes));
+        if (const auto* s = std::get_if<analysis::Fe3dModes>(&modes); s && s->times.block_fallback)
+            ctx.warn(
+                "block Lanczos did not converge: the modes are from Spectra's restarted Lanczos after it (the "
+                "same Sturm count certifies them)");
         if (ctx.args().flag("tsv")) {
             ctx.write_text(analysis::modes_tsv(modes));
             return;
