@@ -33,6 +33,37 @@ std::string unit(double v) { return std::abs(v) < 5e-7 ? "0.000000" : fmt_zeroed
 
 const char* direction_word(int d) { return d > 0 ? "forward" : d < 0 ? "backward" : "standing"; }
 
+// The ring of nodes under a node of an extruded mesh (its section node's 3-D nodes), by
+// angle, equally spaced: beta_a = beta_0 + 2 pi a / Nr (as frf --frame rotating's).
+struct Ring {
+    std::vector<int> nodes;
+    std::vector<double> beta;
+};
+
+Ring ring_of(const mesh::SolidMesh& mesh, int a0) {
+    if (a0 >= mesh.num_nodes() - mesh.axis_nodes || mesh.node_section.empty())
+        throw UsageError(
+            "orbits --frame rotating: the point is on the axis (r = 0), where no ring of nodes turns "
+            "under it");
+    Ring ring;
+    const int sec = mesh.node_section[static_cast<size_t>(a0)];
+    for (int a = 0; a < mesh.num_nodes() - mesh.axis_nodes; ++a)
+        if (mesh.node_section[static_cast<size_t>(a)] == sec) ring.nodes.push_back(a);
+    std::stable_sort(ring.nodes.begin(), ring.nodes.end(), [&](int p, int q) {
+        return mesh.node_theta[static_cast<size_t>(p)] < mesh.node_theta[static_cast<size_t>(q)];
+    });
+    const double n = static_cast<double>(ring.nodes.size());
+    const double b0 = mesh.node_theta[static_cast<size_t>(ring.nodes.front())];
+    for (size_t a = 0; a < ring.nodes.size(); ++a) {
+        const double b = b0 + 2 * M_PI * static_cast<double>(a) / n;
+        if (std::abs(mesh.node_theta[static_cast<size_t>(ring.nodes[a])] - b) > 1e-9)
+            throw DataError("the ring of node " + std::to_string(a0 + 1) +
+                            " is not equally spaced in angle: not a mesh revolved by extrude3d");
+        ring.beta.push_back(b);
+    }
+    return ring;
+}
+
 }  // namespace
 
 Orbit orbit_of(const Eigen::Vector3cd& x) {
@@ -77,6 +108,57 @@ Eigen::Matrix3Xd sample_orbit(const Eigen::Vector3cd& x, int n) {
     }
     return u;
 }
+
+namespace {
+
+// A rotating-frame root x e^{-i w t} (w > 0, the solver's) seen at P fixed in space at
+// theta_P: the material under P at time t is at body angle theta_P - Omega t, and the ring
+// interpolation of the shape's cylindrical components, c(theta) = sum_h C_h e^{i h theta},
+// C_h = (mu_h / Nr) sum_a e^{-i h beta_a} c_a, gives u_P(t) = sum_h C_h e^{i h theta_P}
+// e^{-i (w + h Omega) t}: one ellipse per harmonic at w + h Omega.
+void add_ring_harmonics(OrbitSet& s, const OrbitRoot& base, const Ring& ring, const ContainerShapes& shapes, Eigen::Index k,
+                        double scale) {
+    const int n = static_cast<int>(ring.nodes.size());
+    const int smax = n / 2;
+    std::vector<Eigen::Vector3cd> cyl;
+    for (int a = 0; a < n; ++a) {
+        const Eigen::Vector3cd cart = shapes.at(k, ring.nodes[static_cast<size_t>(a)]) * scale;
+        const double c = std::cos(ring.beta[static_cast<size_t>(a)]), sn = std::sin(ring.beta[static_cast<size_t>(a)]);
+        cyl.emplace_back(c * cart(0) + sn * cart(1), -sn * cart(0) + c * cart(1), cart(2));
+    }
+    std::vector<OrbitRoot> rows;
+    double total = 0;
+    const double w = units::hz_to_rad(base.freq_hz);
+    for (int h = -smax; h <= smax; ++h) {  // an even ring: both halves of its Nyquist pair
+        const double mu = (n % 2 == 0 && std::abs(h) == smax) ? 0.5 : 1.0;
+        Eigen::Vector3cd C = Eigen::Vector3cd::Zero();
+        for (int a = 0; a < n; ++a)
+            C += std::polar(1.0, -h * ring.beta[static_cast<size_t>(a)]) * cyl[static_cast<size_t>(a)];
+        OrbitRoot o = base;
+        o.harmonic = h;
+        o.x = C * (mu / n) * std::polar(1.0, h * s.point.theta);
+        const double nu = w + h * base.Omega;  // signed fixed-frame frequency
+        if (nu < 0) o.x = o.x.conjugate();     // the component at |nu|
+        o.fixed_hz = units::rad_to_hz(std::abs(nu));
+        // exp(i (h theta - nu t)) travels towards +theta when nu / h > 0.
+        o.fixed_direction = (h == 0 || nu == 0) ? 0 : ((nu > 0) == (h > 0) ? 1 : -1);
+        o.weight = o.x.squaredNorm();
+        total += o.weight;
+        rows.push_back(std::move(o));
+    }
+    if (!(total > 0)) throw DataError("campbell: root " + std::to_string(k + 1) + " does not move the point's ring");
+    std::vector<OrbitRoot> kept;
+    for (OrbitRoot& o : rows) {
+        o.weight /= total;
+        if (o.weight < kOrbitHarmonicFloor) continue;
+        o.orbit = orbit_of(o.x);
+        kept.push_back(std::move(o));
+    }
+    std::stable_sort(kept.begin(), kept.end(), [](const OrbitRoot& a, const OrbitRoot& b) { return a.weight > b.weight; });
+    for (OrbitRoot& o : kept) s.roots.push_back(std::move(o));
+}
+
+}  // namespace
 
 OrbitSet campbell_orbits(const io::MatFile& f, const OrbitSelection& sel) {
     OrbitSet s;
@@ -125,6 +207,7 @@ OrbitSet campbell_orbits(const io::MatFile& f, const OrbitSelection& sel) {
     }
     // The point and the shapes' values there: x_P = sum_a w_a x_a.
     Eigen::Index mesh_nodes = 0;
+    Ring ring;
     if (s.model == "axi") {
         const mesh::SectionMesh mesh = mesh::get_section_mesh(f, "mesh_");
         s.point = sel.point ? mesh::locate_in_section(mesh, (*sel.point)(0), (*sel.point)(1), (*sel.point)(2))
@@ -135,6 +218,21 @@ OrbitSet campbell_orbits(const io::MatFile& f, const OrbitSelection& sel) {
         s.point = sel.point ? mesh::locate_in_solid(mesh, (*sel.point)(0), (*sel.point)(1), (*sel.point)(2))
                             : mesh::solid_contact_point(mesh);
         mesh_nodes = mesh.num_nodes();
+        if (s.model == "fe3d" && s.frame == "rotating") {
+            // The material under P turns through the ring: P must be one of its nodes.
+            int a0 = -1;
+            for (size_t j = 0; j < s.point.nodes.size(); ++j)
+                if (s.point.weights[j] > 1 - 1e-9) a0 = s.point.nodes[j];
+            if (a0 < 0)
+                throw UsageError(
+                    "orbits: --point is not a node of the mesh; a rotating-frame root is seen at a "
+                    "point fixed in space through its ring of nodes: give the z, r of a section node");
+            s.harmonics = true;
+            s.point.nodes = {a0};
+            s.point.weights = {1.0};
+            s.point.theta = mesh.node_theta[static_cast<size_t>(a0)];
+            ring = ring_of(mesh, a0);
+        }
     }
     const ContainerShapes shapes(f, mesh_nodes);
     if (shapes.count() != R)
@@ -156,6 +254,12 @@ OrbitSet campbell_orbits(const io::MatFile& f, const OrbitSelection& sel) {
         o.h = static_cast<int>(h.data[k]);
         o.direction = static_cast<int>(dir.data[k]);
         const double norm2 = shapes.mass_norm2(k);
+        if (!(norm2 > 0) || !std::isfinite(norm2))
+            throw DataError("campbell: root " + std::to_string(k + 1) + " has a zero or non-finite shape");
+        if (s.harmonics) {
+            add_ring_harmonics(s, o, ring, shapes, k, 1.0 / std::sqrt(norm2));
+            continue;
+        }
         Eigen::Vector3cd x = Eigen::Vector3cd::Zero();
         for (size_t j = 0; j < s.point.nodes.size(); ++j) x += s.point.weights[j] * shapes.at(k, s.point.nodes[j]);
         if (s.model == "axi") {
@@ -170,8 +274,6 @@ OrbitSet campbell_orbits(const io::MatFile& f, const OrbitSelection& sel) {
             const Eigen::Vector3cd cart = x;
             x = Eigen::Vector3cd(c * cart(0) + sn * cart(1), -sn * cart(0) + c * cart(1), cart(2));
         }
-        if (!(norm2 > 0) || !std::isfinite(norm2))
-            throw DataError("campbell: root " + std::to_string(k + 1) + " has a zero or non-finite shape");
         o.x = x / std::sqrt(norm2);
         o.orbit = orbit_of(o.x);
         s.roots.push_back(std::move(o));
@@ -181,14 +283,18 @@ OrbitSet campbell_orbits(const io::MatFile& f, const OrbitSelection& sel) {
 
 std::string orbits_tsv(const OrbitSet& s) {
     std::ostringstream t;
-    t << "root\ttrack\tspeed_kmh\tfreq_hz\th\tdirection\tsemi_major_m\tsemi_minor_m\tmajor_r\tmajor_t\tmajor_z"
-         "\tangle_rz_deg\tnormal_r\tnormal_t\tnormal_z\tsense\n";
+    t << "root\ttrack\tspeed_kmh\tfreq_hz\th\tdirection"
+      << (s.harmonics ? "\tharmonic\tweight\tfixed_freq_hz\tfixed_direction" : "")
+      << "\tsemi_major_m\tsemi_minor_m\tmajor_r\tmajor_t\tmajor_z\tangle_rz_deg\tnormal_r\tnormal_t\tnormal_z\tsense\n";
     for (const auto& o : s.roots) {
         const Orbit& e = o.orbit;
         const double ang = radial_axial_angle_deg(e.major);
         t << o.root << '\t' << o.track << '\t' << fmt_zeroed("%.9g", o.speed_kmh) << '\t' << fmt_zeroed("%.6f", o.freq_hz)
-          << '\t' << o.h << '\t' << direction_word(o.direction) << '\t' << fmt_zeroed("%.6e", e.semi_major) << '\t'
-          << fmt_zeroed("%.6e", e.semi_minor);
+          << '\t' << o.h << '\t' << direction_word(o.direction);
+        if (s.harmonics)
+            t << '\t' << o.harmonic << '\t' << io::text::fmt("%.9e", o.weight) << '\t' << fmt_zeroed("%.6f", o.fixed_hz)
+              << '\t' << direction_word(o.fixed_direction);
+        t << '\t' << fmt_zeroed("%.6e", e.semi_major) << '\t' << fmt_zeroed("%.6e", e.semi_minor);
         for (int i = 0; i < 3; ++i) t << '\t' << unit(e.major(i));
         t << '\t' << (std::isnan(ang) ? std::string("-") : fmt_zeroed("%.4f", ang));
         for (int i = 0; i < 3; ++i) t << '\t' << unit(e.normal(i));
@@ -206,8 +312,9 @@ std::string orbit_curves_tsv(const OrbitSet& s, int samples) {
         first = false;
         const Eigen::Matrix3Xd u = sample_orbit(o.x, samples);
         for (int k = 0; k < samples; ++k) {
-            t << o.root << '\t' << fmt_zeroed("%.9g", o.speed_kmh) << '\t' << fmt_zeroed("%.6f", o.freq_hz) << '\t' << k
-              << '\t' << fmt_zeroed("%.4f", k == samples - 1 ? 360.0 : 360.0 * k / (samples - 1));
+            t << o.root << '\t' << fmt_zeroed("%.9g", o.speed_kmh) << '\t'
+              << fmt_zeroed("%.6f", s.harmonics ? o.fixed_hz : o.freq_hz) << '\t' << k << '\t'
+              << fmt_zeroed("%.4f", k == samples - 1 ? 360.0 : 360.0 * k / (samples - 1));
             for (int i = 0; i < 3; ++i) t << '\t' << fmt_zeroed("%.6e", u(i, k));
             t << '\n';
         }
@@ -279,6 +386,20 @@ void put_orbits(io::MatFile& out, const OrbitSet& s, int samples) {
     out.set("orbit_r", ur);
     out.set("orbit_t", ut);
     out.set("orbit_z", uz);
+    if (s.harmonics) {
+        std::vector<std::int64_t> harm, fdir;
+        Eigen::MatrixXd weight(R, 1), fixed(R, 1);
+        for (Eigen::Index k = 0; k < R; ++k) {
+            harm.push_back(s.roots[k].harmonic);
+            fdir.push_back(s.roots[k].fixed_direction);
+            weight(k) = s.roots[k].weight;
+            fixed(k) = s.roots[k].fixed_hz;
+        }
+        out.set("harmonic", io::IntArray::column(harm));
+        out.set("weight", weight);
+        out.set("fixed_freq_hz", fixed);
+        out.set("fixed_direction", io::IntArray::column(fdir));
+    }
 }
 
 }  // namespace ew::analysis

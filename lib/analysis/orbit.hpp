@@ -64,22 +64,37 @@ struct OrbitRoot {
     int h = 0, direction = 0;
     Eigen::Vector3cd x;  // normalised amplitude at P, cylindrical (r, theta, z) [m]
     Orbit orbit;
+    // A rotating-frame root of Model 1 (OrbitSet::harmonics): one OrbitRoot per signed
+    // harmonic of the root's field on P's ring, x its part at P at the fixed-frame
+    // frequency fixed_hz = |omega + harmonic Omega| / 2 pi (conjugated when negative),
+    // weight its share of sum_h |x_h|^2 (P's mean square displacement).
+    int harmonic = 0, fixed_direction = 0;
+    double fixed_hz = 0, weight = 0;
 };
+
+// Harmonics of a rotating-frame root whose share of P's mean square is below this are not
+// listed (a perfect wheel's others are round-off; a lobed wheel's couplings above 1e-6).
+inline constexpr double kOrbitHarmonicFloor = 1e-6;
 
 struct OrbitSet {
     std::string model, frame;
+    // fe3d roots in the rotating frame: seen from P fixed in space, each root is a sum of
+    // ellipses, one row per harmonic (docs/rotating-frame.md §5).
+    bool harmonics = false;
     mesh::FixedPoint point;
     std::vector<OrbitRoot> roots;  // in the order asked for (by root number for a track)
 };
 
 // Reads a campbell or tracks container of model 'fe3d', 'modal' or 'axi' (Model 3: the
-// section field times exp(i h theta)). DataError on a container without mode shapes, a
+// section field times exp(i h theta)). Model 1 in the rotating frame: P must be a node
+// (its ring of nodes carries the harmonics: UsageError otherwise). DataError on a container without mode shapes, a
 // --track on a container without root_track, a track with no roots; UsageError on a root
 // number out of range or a point off the mesh.
 OrbitSet campbell_orbits(const io::MatFile& f, const OrbitSelection& sel);
 
 // root track speed_kmh freq_hz h direction semi_major_m semi_minor_m major_r major_t major_z
-// angle_rz_deg normal_r normal_t normal_z sense ("-" for the angle of a tangential axis)
+// angle_rz_deg normal_r normal_t normal_z sense ("-" for the angle of a tangential axis);
+// with harmonics, after direction: harmonic weight fixed_freq_hz fixed_direction
 std::string orbits_tsv(const OrbitSet& s);
 // The sampled orbits for plotting, one block per root separated by a blank line:
 // root speed_kmh freq_hz k phase_deg u_r u_t u_z

@@ -1,0 +1,72 @@
+#!/bin/bash
+# orbits on rotating-frame roots of Model 1, seen at a point fixed in space
+# (docs/rotating-frame.md §5): one ellipse per signed harmonic of the root's field on the
+# point's ring, at the fixed-frame frequency |omega + h Omega|.
+#  - A perfect wheel (25 sectors: an odd ring, no Nyquist pair): each root has one
+#    harmonic, and its frequency and ellipse are those of the fixed-frame (Eulerian) root
+#    at the same point, within the discretisation gap between the two models (§3;
+#    measured here 6.2e-5 on the frequencies, 1.3e-5 on the ellipses, bound 5e-4).
+#  - A 3-lobed wheel (27 sectors, turning with it): only h0 + 3 j appears in a root, the
+#    weights (shares of the point's mean square) sum to 1 less the shares below the floor
+#    1e-6, and the lobes do couple (secondary harmonics listed).
+#  - A point off the nodes is refused (the ring carries the harmonics).
+. "$(dirname "$0")/lib.sh"
+require profile2mesh extrude3d assemble campbell orbits
+
+profile2mesh --size 60 -o s.mat 2> make.err || { fail "profile2mesh"; show make.err; finish; }
+extrude3d -i s.mat --sectors 25 2> make.err | assemble --model fe3d -o w.mat 2>> make.err ||
+    { fail "fe3d matrices"; show make.err; finish; }
+campbell -i w.mat --speed 300 --fmax 800 --frame rotating -o rot.mat 2> make.err ||
+    { fail "campbell rotating"; show make.err; finish; }
+# Wider in the fixed frame: a forward root is seen above its rotating-frame frequency.
+campbell -i w.mat --speed 300 --fmax 900 -o fix.mat 2> make.err || { fail "campbell fixed"; show make.err; finish; }
+run_ok "orbits, rotating frame" -- orbits -i rot.mat --roots 1:9 --tsv && cp run.out rot.tsv
+run_ok "orbits, fixed frame" -- orbits -i fix.mat --roots 1:9 --tsv && cp run.out fix.tsv
+header_is rot.tsv "root	track	speed_kmh	freq_hz	h	direction	harmonic	weight	fixed_freq_hz	fixed_direction	semi_major_m	semi_minor_m	major_r	major_t	major_z	angle_rz_deg	normal_r	normal_t	normal_z	sense"
+
+# (1) One harmonic a root, weight 1.
+awk -F'\t' 'NR > 1 { n[$1]++; if ($8 < 1 - 1e-9) bad = 1 } END { for (r in n) if (n[r] != 1) bad = 1; exit bad }' rot.tsv &&
+    pass || fail "perfect wheel: a root with more than one harmonic, or a weight below 1"
+# Each rotating root (away from 0 Hz: the rigid null space has no defined shape) against the
+# fixed-frame root nearest its fixed-frame frequency: frequency, semi-axes, major axis, sense.
+gap=$(awk -F'\t' 'FNR == 1 { next }
+    NR == FNR { if ($4 > 1) { m++; f[m] = $4; a[m] = $7; b[m] = $8; r[m] = $9; t[m] = $10; z[m] = $11; s[m] = $16 } next }
+    $9 > 1 {
+        best = 0; for (i = 1; i <= m; i++) if (!best || (f[i] - $9) ^ 2 < (f[best] - $9) ^ 2) best = i
+        e = (f[best] - $9) / $9; e = e < 0 ? -e : e; if (e > ef) ef = e
+        for (k = 0; k < 5; k++) {
+            d = k == 0 ? a[best] - $11 : k == 1 ? b[best] - $12 : k == 2 ? r[best] - $13 : k == 3 ? t[best] - $14 : z[best] - $15
+            d = (d < 0 ? -d : d) / (k < 2 ? $11 : 1); if (d > eo) eo = d
+        }
+        if (s[best] != $20) { print "sense"; exit }
+        n++
+    }
+    END { if (n < 4) print "few"; else printf "%.2e %.2e\n", ef, eo }' fix.tsv rot.tsv)
+read -r gf go <<< "$gap"
+note "perfect wheel, rotating vs fixed frame at the contact point: frequency $gf, ellipse $go (relative)"
+awk -v a="$gf" -v b="$go" 'BEGIN { exit !(a ~ /^[0-9.e+-]+$/ && b ~ /^[0-9.e+-]+$/ && a + 0 <= 5e-4 && b + 0 <= 5e-4) }' &&
+    pass || fail "perfect wheel: rotating-frame orbits differ from the fixed frame's ($gap)"
+
+# (2) A 3-lobed wheel turning with its asymmetry.
+extrude3d -i s.mat --sectors 27 --perturb rim-radius:3:1e-3 2> make.err |
+    assemble --model fe3d --asymmetry rotating -o p.mat 2>> make.err || { fail "lobed matrices"; show make.err; finish; }
+campbell -i p.mat --speed 300 --fmax 800 --frame rotating -o prot.mat 2> make.err ||
+    { fail "campbell lobed"; show make.err; finish; }
+run_ok "orbits, lobed wheel" -- orbits -i prot.mat --roots 1:9 --tsv && cp run.out lobed.tsv
+# Rows of a root come largest weight first: h0 is its first row's harmonic.
+awk -F'\t' 'NR > 1 { if (!($1 in h0)) h0[$1] = $7; d = $7 - h0[$1]; if (d % 3 != 0) bad = 1; w[$1] += $8; if (n[$1]++) sec++ }
+    END { for (r in w) if (w[r] > 1 + 1e-8 || w[r] < 1 - 27e-6) bad = 1; exit bad || sec < 4 }' lobed.tsv &&
+    pass || fail "lobed wheel: a harmonic outside its root's class mod 3, weights not summing to 1, or no coupling"
+note "lobed wheel: $(awk -F'\t' 'NR > 1 && $8 < 0.5' lobed.tsv | wc -l) secondary harmonics in 9 roots"
+
+# The container carries the same rows.
+run_ok "orbits container" -- orbits -i prot.mat --roots 1:9 -o o.mat && pass
+run_ok "matinfo" -- matinfo o.mat
+for v in harmonic weight fixed_freq_hz fixed_direction; do
+    grep -q "^$v " run.out && pass || fail "orbits container: no variable $v"
+done
+
+# Off the nodes: the ring interpolation needs P on a ring of nodes.
+expect_exit 2 "^orbits: error: --point is not a node of the mesh; .*ring of nodes" -- \
+    orbits -i rot.mat --roots 1 --point 0.07,0.4265,7 --tsv
+finish
