@@ -218,7 +218,7 @@ OrbitSet campbell_orbits(const io::MatFile& f, const OrbitSelection& sel) {
         s.point = sel.point ? mesh::locate_in_solid(mesh, (*sel.point)(0), (*sel.point)(1), (*sel.point)(2))
                             : mesh::solid_contact_point(mesh);
         mesh_nodes = mesh.num_nodes();
-        if (s.model == "fe3d" && s.frame == "rotating") {
+        if (s.frame == "rotating") {  // Models 1 and 2
             // The material under P turns through the ring: P must be one of its nodes.
             int a0 = -1;
             for (size_t j = 0; j < s.point.nodes.size(); ++j)

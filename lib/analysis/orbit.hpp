@@ -64,7 +64,7 @@ struct OrbitRoot {
     int h = 0, direction = 0;
     Eigen::Vector3cd x;  // normalised amplitude at P, cylindrical (r, theta, z) [m]
     Orbit orbit;
-    // A rotating-frame root of Model 1 (OrbitSet::harmonics): one OrbitRoot per signed
+    // A rotating-frame root of Models 1 and 2 (OrbitSet::harmonics): one OrbitRoot per signed
     // harmonic of the root's field on P's ring, x its part at P at the fixed-frame
     // frequency fixed_hz = |omega + harmonic Omega| / 2 pi (conjugated when negative),
     // weight its share of sum_h |x_h|^2 (P's mean square displacement).
@@ -73,12 +73,12 @@ struct OrbitRoot {
 };
 
 // Harmonics of a rotating-frame root whose share of P's mean square is below this are not
-// listed (a perfect wheel's others are round-off; a lobed wheel's couplings above 1e-6).
+// listed (a perfect wheel's others are round-off, ~1e-30).
 inline constexpr double kOrbitHarmonicFloor = 1e-6;
 
 struct OrbitSet {
     std::string model, frame;
-    // fe3d roots in the rotating frame: seen from P fixed in space, each root is a sum of
+    // fe3d and modal roots in the rotating frame: seen from P fixed in space, each root is a sum of
     // ellipses, one row per harmonic (docs/rotating-frame.md §5).
     bool harmonics = false;
     mesh::FixedPoint point;
@@ -86,7 +86,7 @@ struct OrbitSet {
 };
 
 // Reads a campbell or tracks container of model 'fe3d', 'modal' or 'axi' (Model 3: the
-// section field times exp(i h theta)). Model 1 in the rotating frame: P must be a node
+// section field times exp(i h theta)). Models 1, 2 rotating frame: P must be a node
 // (its ring of nodes carries the harmonics: UsageError otherwise). DataError on a container without mode shapes, a
 // --track on a container without root_track, a track with no roots; UsageError on a root
 // number out of range or a point off the mesh.

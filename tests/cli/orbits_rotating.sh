@@ -5,7 +5,8 @@
 #  - A perfect wheel (25 sectors: an odd ring, no Nyquist pair): each root has one
 #    harmonic, and its frequency and ellipse are those of the fixed-frame (Eulerian) root
 #    at the same point, within the discretisation gap between the two models (§3;
-#    measured here 6.2e-5 on the frequencies, 1.3e-5 on the ellipses, bound 5e-4).
+#    measured here 6.2e-5 on the frequencies, 1.0e-5 on the ellipses, bound 5e-4).
+#  - Model 2 (fixed-frame modes as basis) gives the same rows as Model 1.
 #  - A 3-lobed wheel (27 sectors, turning with it): only h0 + 3 j appears in a root, the
 #    weights (shares of the point's mean square) sum to 1 less the shares below the floor
 #    1e-6, and the lobes do couple (secondary harmonics listed).
@@ -46,6 +47,28 @@ read -r gf go <<< "$gap"
 note "perfect wheel, rotating vs fixed frame at the contact point: frequency $gf, ellipse $go (relative)"
 awk -v a="$gf" -v b="$go" 'BEGIN { exit !(a ~ /^[0-9.e+-]+$/ && b ~ /^[0-9.e+-]+$/ && a + 0 <= 5e-4 && b + 0 <= 5e-4) }' &&
     pass || fail "perfect wheel: rotating-frame orbits differ from the fixed frame's ($gap)"
+
+# Model 2 on the fixed-frame modes below 4 kHz, rotating frame: the same rows (another
+# solver of the same problem; measured 1.2e-6 on the frequencies, 8.3e-5 on the ellipses).
+modes -i w.mat --fmax 4000 -o m.mat 2> make.err && assemble --model modal --basis m.mat -i w.mat -o mm.mat 2>> make.err &&
+    campbell -i mm.mat --speed 300 --fmax 800 --frame rotating -o mrot.mat 2>> make.err ||
+    { fail "Model 2 rotating"; show make.err; finish; }
+run_ok "orbits, Model 2 rotating" -- orbits -i mrot.mat --roots 1:9 --tsv && cp run.out mrot.tsv
+g2=$(awk -F'\t' 'FNR == 1 { next }
+    NR == FNR { if ($9 > 1) { m++; f[m] = $9; a[m] = $11; b[m] = $12; h[m] = $7; s[m] = $20 } next }
+    $9 > 1 {
+        best = 0; for (i = 1; i <= m; i++) if (!best || (f[i] - $9) ^ 2 < (f[best] - $9) ^ 2) best = i
+        e = (f[best] - $9) / $9; e = e < 0 ? -e : e; if (e > ef) ef = e
+        d = a[best] - $11; d = (d < 0 ? -d : d) / $11; if (d > eo) eo = d
+        d = b[best] - $12; d = (d < 0 ? -d : d) / $11; if (d > eo) eo = d
+        if (h[best] != $7 || s[best] != $20) { print "label"; exit }
+        n++
+    }
+    END { if (n < 4) print "few"; else printf "%.2e %.2e\n", ef, eo }' rot.tsv mrot.tsv)
+read -r mf mo <<< "$g2"
+note "Model 2 against Model 1, rotating frame, at the contact point: frequency $mf, ellipse $mo"
+awk -v a="$mf" -v b="$mo" 'BEGIN { exit !(a ~ /^[0-9.e+-]+$/ && b ~ /^[0-9.e+-]+$/ && a + 0 <= 1e-4 && b + 0 <= 1e-3) }' &&
+    pass || fail "Model 2 rotating-frame orbits differ from Model 1's ($g2)"
 
 # (2) A 3-lobed wheel turning with its asymmetry.
 extrude3d -i s.mat --sectors 27 --perturb rim-radius:3:1e-3 2> make.err |
