@@ -73,7 +73,7 @@ struct OrbitRoot {
 };
 
 // Harmonics of a rotating-frame root whose share of P's mean square is below this are not
-// listed (a perfect wheel's others are round-off, ~1e-30).
+// listed (a perfect wheel's others are round-off).
 inline constexpr double kOrbitHarmonicFloor = 1e-6;
 
 struct OrbitSet {
