@@ -9,7 +9,7 @@
 # temporary of the atomic writer). A crash (exit >= 128) or a hang (124) is never expected.
 #
 # Recipes (BASE is a real container made at the start: sec solid axi f3 modes f3modes mm camp
-# tracks frf track; see make_bases):
+# camprot tracks frf track; see make_bases):
 #   good:BASE            a valid input (the case is about the options)
 #   none                 no in.mat; stdin empty
 #   empty                in.mat is empty
@@ -52,6 +52,7 @@ make_bases() {
         modes --count 12 -i f3.mat -o f3modes.mat &&
         assemble --model modal --basis f3modes.mat -i f3.mat -o mm.mat &&
         campbell --fmax 2000 --speed 0:300:150 -i axi.mat -o camp.mat &&
+        campbell --fmax 600 --speed 300 --frame rotating -i f3.mat -o camprot.mat &&
         mactrack -i camp.mat -o tracks.mat &&
         frf --speed 100 --freq 100:2000:50 -i axi.mat -o frf.mat &&
         "$PY" "$EW_SRC/tests/cli/track_closed_form.py" track.mat &&
