@@ -35,35 +35,6 @@ const char* direction_word(int d) { return d > 0 ? "forward" : d < 0 ? "backward
 
 // The ring of nodes under a node of an extruded mesh (its section node's 3-D nodes), by
 // angle, equally spaced: beta_a = beta_0 + 2 pi a / Nr (as frf --frame rotating's).
-struct Ring {
-    std::vector<int> nodes;
-    std::vector<double> beta;
-};
-
-Ring ring_of(const mesh::SolidMesh& mesh, int a0) {
-    if (a0 >= mesh.num_nodes() - mesh.axis_nodes || mesh.node_section.empty())
-        throw UsageError(
-            "orbits --frame rotating: the point is on the axis (r = 0), where no ring of nodes turns "
-            "under it");
-    Ring ring;
-    const int sec = mesh.node_section[static_cast<size_t>(a0)];
-    for (int a = 0; a < mesh.num_nodes() - mesh.axis_nodes; ++a)
-        if (mesh.node_section[static_cast<size_t>(a)] == sec) ring.nodes.push_back(a);
-    std::stable_sort(ring.nodes.begin(), ring.nodes.end(), [&](int p, int q) {
-        return mesh.node_theta[static_cast<size_t>(p)] < mesh.node_theta[static_cast<size_t>(q)];
-    });
-    const double n = static_cast<double>(ring.nodes.size());
-    const double b0 = mesh.node_theta[static_cast<size_t>(ring.nodes.front())];
-    for (size_t a = 0; a < ring.nodes.size(); ++a) {
-        const double b = b0 + 2 * M_PI * static_cast<double>(a) / n;
-        if (std::abs(mesh.node_theta[static_cast<size_t>(ring.nodes[a])] - b) > 1e-9)
-            throw DataError("the ring of node " + std::to_string(a0 + 1) +
-                            " is not equally spaced in angle: not a mesh revolved by extrude3d");
-        ring.beta.push_back(b);
-    }
-    return ring;
-}
-
 }  // namespace
 
 Orbit orbit_of(const Eigen::Vector3cd& x) {
@@ -116,8 +87,8 @@ namespace {
 // interpolation of the shape's cylindrical components, c(theta) = sum_h C_h e^{i h theta},
 // C_h = (mu_h / Nr) sum_a e^{-i h beta_a} c_a, gives u_P(t) = sum_h C_h e^{i h theta_P}
 // e^{-i (w + h Omega) t}: one ellipse per harmonic at w + h Omega.
-void add_ring_harmonics(OrbitSet& s, const OrbitRoot& base, const Ring& ring, const ContainerShapes& shapes, Eigen::Index k,
-                        double scale) {
+void add_ring_harmonics(OrbitSet& s, const OrbitRoot& base, const mesh::NodeRing& ring, const ContainerShapes& shapes,
+                        Eigen::Index k, double scale) {
     const int n = static_cast<int>(ring.nodes.size());
     const int smax = n / 2;
     std::vector<Eigen::Vector3cd> cyl;
@@ -207,7 +178,7 @@ OrbitSet campbell_orbits(const io::MatFile& f, const OrbitSelection& sel) {
     }
     // The point and the shapes' values there: x_P = sum_a w_a x_a.
     Eigen::Index mesh_nodes = 0;
-    Ring ring;
+    mesh::NodeRing ring;
     if (s.model == "axi") {
         const mesh::SectionMesh mesh = mesh::get_section_mesh(f, "mesh_");
         s.point = sel.point ? mesh::locate_in_section(mesh, (*sel.point)(0), (*sel.point)(1), (*sel.point)(2))
@@ -231,7 +202,7 @@ OrbitSet campbell_orbits(const io::MatFile& f, const OrbitSelection& sel) {
             s.point.nodes = {a0};
             s.point.weights = {1.0};
             s.point.theta = mesh.node_theta[static_cast<size_t>(a0)];
-            ring = ring_of(mesh, a0);
+            ring = mesh::node_ring(mesh, a0, "orbits --frame rotating: the point");
         }
     }
     const ContainerShapes shapes(f, mesh_nodes);

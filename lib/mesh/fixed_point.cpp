@@ -291,4 +291,27 @@ std::string describe(const FixedPoint& p) {
     return buf;
 }
 
+NodeRing node_ring(const SolidMesh& m, int node, const std::string& who) {
+    if (node >= m.num_nodes() - m.axis_nodes || m.node_section.empty())
+        throw UsageError(who + " is on the axis (r = 0), where no ring of nodes turns under it");
+    NodeRing ring;
+    const int sec = m.node_section[static_cast<size_t>(node)];
+    for (int a = 0; a < m.num_nodes() - m.axis_nodes; ++a)
+        if (m.node_section[static_cast<size_t>(a)] == sec) ring.nodes.push_back(a);
+    std::stable_sort(ring.nodes.begin(), ring.nodes.end(), [&](int p, int q) {
+        return m.node_theta[static_cast<size_t>(p)] < m.node_theta[static_cast<size_t>(q)];
+    });
+    const double n = static_cast<double>(ring.nodes.size());
+    const double b0 = m.node_theta[static_cast<size_t>(ring.nodes.front())];
+    for (size_t a = 0; a < ring.nodes.size(); ++a) {
+        const double b = b0 + 2 * M_PI * static_cast<double>(a) / n;
+        if (std::abs(m.node_theta[static_cast<size_t>(ring.nodes[a])] - b) > 1e-9)
+            throw DataError(who + ": the ring of node " + std::to_string(node + 1) +
+                            " is not equally spaced in angle (node " + std::to_string(ring.nodes[a] + 1) +
+                            "): not a mesh revolved by extrude3d");
+        ring.beta.push_back(b);
+    }
+    return ring;
+}
+
 }  // namespace ew::mesh

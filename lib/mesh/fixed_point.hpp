@@ -42,4 +42,14 @@ FixedPoint section_contact_point(const SectionMesh& m);
 // One line for -v: the point, the element or node used, the nearest node and its distance.
 std::string describe(const FixedPoint& p);
 
+// The ring of 3-D nodes that node `node` lies on (the nodes of its section node), by angle,
+// equally spaced: beta_a = beta_0 + 2 pi a / Nr. What turns under a point fixed in space as the
+// wheel rotates (frf --frame rotating, orbits of rotating-frame roots). `who` starts the
+// messages: UsageError on the axis (no ring), DataError for a ring not equally spaced.
+struct NodeRing {
+    std::vector<int> nodes;
+    std::vector<double> beta;
+};
+NodeRing node_ring(const SolidMesh& m, int node, const std::string& who);
+
 }  // namespace ew::mesh

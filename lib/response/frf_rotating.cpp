@@ -59,25 +59,9 @@ HillRing hill_ring(const mesh::SolidMesh& mesh, const std::optional<Eigen::Vecto
         ring.point.weights = {1.0};
         ring.point.element = -1;
     }
-    if (a0 >= mesh.num_nodes() - mesh.axis_nodes || mesh.node_section.empty())
-        throw UsageError(std::string("frf --frame rotating: --") + option +
-                         " is on the axis (r = 0), where no ring of nodes turns under it");
-    const int sec = mesh.node_section[static_cast<size_t>(a0)];
-    for (int a = 0; a < mesh.num_nodes() - mesh.axis_nodes; ++a)
-        if (mesh.node_section[static_cast<size_t>(a)] == sec) ring.nodes.push_back(a);
-    std::stable_sort(ring.nodes.begin(), ring.nodes.end(), [&](int p, int q) {
-        return mesh.node_theta[static_cast<size_t>(p)] < mesh.node_theta[static_cast<size_t>(q)];
-    });
-    const double n = static_cast<double>(ring.nodes.size());
-    const double b0 = mesh.node_theta[static_cast<size_t>(ring.nodes.front())];
-    for (size_t a = 0; a < ring.nodes.size(); ++a) {
-        const double b = b0 + 2 * M_PI * static_cast<double>(a) / n;
-        if (std::abs(mesh.node_theta[static_cast<size_t>(ring.nodes[a])] - b) > 1e-9)
-            throw DataError("frf --frame rotating: the ring of node " + std::to_string(a0 + 1) +
-                            " is not equally spaced in angle (node " + std::to_string(ring.nodes[a] + 1) +
-                            "): not a mesh revolved by extrude3d");
-        ring.beta.push_back(b);
-    }
+    mesh::NodeRing r = mesh::node_ring(mesh, a0, std::string("frf --frame rotating: --") + option);
+    ring.nodes = std::move(r.nodes);
+    ring.beta = std::move(r.beta);
     ring.theta = mesh.node_theta[static_cast<size_t>(a0)];
     ring.point.theta = ring.theta;
     return ring;
