@@ -4,7 +4,8 @@
 # below 2 kHz, 1 and 2 MPI ranks: an independent method. PEP, asked for as many eigenvalues
 # as the certificate counts in (-omega_max, omega_max), finds them all in the band, and its
 # roots above 1 Hz are the serial ones, one for one, to within the serial error bound plus
-# 1e-8 relative (PEP's own tolerance; measured 1e-9, bench/RESULTS-slepc.md). Run by ctest
+# 1e-8 relative (PEP's own tolerance; measured 1.1e-9 on one rank, 7e-9 on two,
+# bench/RESULTS-slepc.md). Run by ctest
 # only when the backend is built (EW_SLEPC).
 . "$(dirname "$0")/../cli/lib.sh"
 require profile2mesh extrude3d assemble campbell matinfo
