@@ -2,6 +2,7 @@
 
 #include "core/errors.hpp"
 #include "distributed/assembly_petsc.hpp"
+#include "distributed/dense_petsc.hpp"
 #include "distributed/modes_slepc.hpp"
 #include "distributed/petsc_check.hpp"
 #include "solve/gyro_qep_common.hpp"
@@ -17,6 +18,10 @@
 
 namespace ew::distributed {
 namespace {
+
+// Right-hand sides per MUMPS solve: 8, 16 and 32 took the same CPU at 49,680 DOF
+// (bench/RESULTS-slepc.md); each block and its solution are n x 16, held one at a time.
+constexpr Eigen::Index kSolveBlock = 16;
 
 // Rank 0's value of a small dense matrix on every rank (sizes included).
 template <class Matrix>
@@ -190,17 +195,13 @@ struct DistributedGyroSolver::Impl final : solve::GyroFullModel {
         petsc_check(VecResetArray(vin), "VecResetArray");
         petsc_check(VecResetArray(vout), "VecResetArray");
     }
-    // B <- F^-1 B, column by column.
-    void solve_in_place(const Factor& f, Eigen::MatrixXd& B) const {
-        Eigen::VectorXd x(B.rows());
-        for (Eigen::Index c = 0; c < B.cols(); ++c) {
-            petsc_check(VecPlaceArray(vin, B.col(c).data()), "VecPlaceArray");
-            petsc_check(VecPlaceArray(vout, x.data()), "VecPlaceArray");
-            petsc_check(KSPSolve(f.ksp, vin, vout), "a MUMPS solve");
-            petsc_check(VecResetArray(vin), "VecResetArray");
-            petsc_check(VecResetArray(vout), "VecResetArray");
-            B.col(c) = x;
-        }
+    // B <- F^-1 B, in blocks of right-hand sides.
+    static void solve_in_place(const Factor& f, Eigen::MatrixXd& B) {
+        PC pc;
+        Mat F;
+        petsc_check(KSPGetPC(f.ksp, &pc), "KSPGetPC");
+        petsc_check(PCFactorGetMatrix(pc, &F), "PCFactorGetMatrix");
+        solve_blocks(F, B, kSolveBlock);
     }
 
     Eigen::Index local_rows() const override { return nloc; }

@@ -1,5 +1,6 @@
 #include "distributed/modes_slepc.hpp"
 
+#include "distributed/dense_petsc.hpp"
 #include "distributed/petsc_check.hpp"
 #include "solve/block_lanczos.hpp"
 #include "solve/canonical_basis.hpp"
@@ -69,35 +70,6 @@ void factorise(ST st, PetscErrorCode code, const std::string& what) {
             (workspace ? " (a workspace too small: PETSC_OPTIONS=\"-st_mat_mumps_icntl_14 60\" enlarges it)" : ""));
     }
     petsc_check(code, what.c_str());
-}
-
-// A dense PETSc block of `cols` columns over K's rows (the caller destroys it), and its
-// entries to and from this rank's rows of an Eigen block.
-Mat dense_block(const DistributedFe3d& m, PetscInt cols) {
-    PetscInt nloc = 0, n = 0;
-    petsc_check(MatGetLocalSize(m.K, &nloc, nullptr), "MatGetLocalSize");
-    petsc_check(MatGetSize(m.K, &n, nullptr), "MatGetSize");
-    MPI_Comm comm;
-    petsc_check(PetscObjectGetComm(reinterpret_cast<PetscObject>(m.K), &comm), "PetscObjectGetComm");
-    Mat A = nullptr;
-    petsc_check(MatCreateDense(comm, nloc, PETSC_DECIDE, n, cols, nullptr, &A), "MatCreateDense");
-    return A;
-}
-void to_dense(const Eigen::Ref<const Eigen::MatrixXd>& X, Mat A) {
-    PetscScalar* a = nullptr;
-    PetscInt lda = 0;
-    petsc_check(MatDenseGetLDA(A, &lda), "MatDenseGetLDA");
-    petsc_check(MatDenseGetArrayWrite(A, &a), "MatDenseGetArrayWrite");
-    Eigen::Map<Eigen::MatrixXd, 0, Eigen::OuterStride<>>(a, X.rows(), X.cols(), Eigen::OuterStride<>(lda)) = X;
-    petsc_check(MatDenseRestoreArrayWrite(A, &a), "MatDenseRestoreArrayWrite");
-}
-void from_dense(Mat A, Eigen::Ref<Eigen::MatrixXd> X) {
-    const PetscScalar* a = nullptr;
-    PetscInt lda = 0;
-    petsc_check(MatDenseGetLDA(A, &lda), "MatDenseGetLDA");
-    petsc_check(MatDenseGetArrayRead(A, &a), "MatDenseGetArrayRead");
-    X = Eigen::Map<const Eigen::MatrixXd, 0, Eigen::OuterStride<>>(a, X.rows(), X.cols(), Eigen::OuterStride<>(lda));
-    petsc_check(MatDenseRestoreArrayRead(A, &a), "MatDenseRestoreArrayRead");
 }
 
 // The count, then the factor at the shift: K - lambda_max M is factorised by the ST's MUMPS
@@ -210,7 +182,7 @@ bool solve_block_lanczos(MPI_Comm comm, const DistributedFe3d& m, const Counted&
     ip.rows = r1 - r0;
     ip.first_row = r0;
     ip.apply = [&](const Eigen::Ref<const Eigen::MatrixXd>& X, Eigen::Ref<Eigen::MatrixXd> BX) {
-        Mat Xd = dense_block(m, static_cast<PetscInt>(X.cols())), MX = nullptr;
+        Mat Xd = dense_like(m.K, static_cast<PetscInt>(X.cols())), MX = nullptr;
         to_dense(X, Xd);
         const PetscErrorCode e = MatMatMult(m.M, Xd, MAT_INITIAL_MATRIX, PETSC_DEFAULT, &MX);
         if (e == 0) from_dense(MX, BX);
@@ -226,7 +198,7 @@ bool solve_block_lanczos(MPI_Comm comm, const DistributedFe3d& m, const Counted&
         else MPI_Reduce(v, nullptr, k, MPI_DOUBLE, MPI_SUM, 0, comm);
         MPI_Bcast(v, k, MPI_DOUBLE, 0, comm);
     };
-    Mat B = dense_block(m, solve::kLanczosBlock), X = dense_block(m, solve::kLanczosBlock);
+    Mat B = dense_like(m.K, solve::kLanczosBlock), X = dense_like(m.K, solve::kLanczosBlock);
     const solve::BlockOperator solve_shifted = [&](Eigen::Ref<Eigen::MatrixXd> MQ) {  // M Q_k -> C Q_k
         to_dense(MQ, B);
         petsc_check(MatMatSolve(F, B, X), "the shift-and-invert solve (MatMatSolve)");
