@@ -72,6 +72,14 @@ struct Factor {
         petsc_check(KSPGetConvergedReason(ksp, &reason), what);
         if (reason < 0) throw NumericalError(std::string(what) + ": the MUMPS factorisation failed");
     }
+    // The same pattern with new values: a numerical factorisation on the first's analysis.
+    void refactorize(Mat A, const char* what) {
+        petsc_check(KSPSetOperators(ksp, A, A), what);
+        petsc_check(KSPSetUp(ksp), what);
+        KSPConvergedReason reason;
+        petsc_check(KSPGetConvergedReason(ksp, &reason), what);
+        if (reason < 0) throw NumericalError(std::string(what) + ": the MUMPS factorisation failed");
+    }
     PetscInt negatives() const {
         PC pc;
         Mat F;
@@ -87,13 +95,31 @@ struct Factor {
 
 }  // namespace
 
-// The inertia certificate at this speed: the negative eigenvalues of the Hermitian
+// The inertia certificate at a speed: the negative eigenvalues of the Hermitian
 // A + i B, A = K + Omega^2 Ks - w^2 M, B = -2 Omega w G, counted on the real embedding
 // (interleaved: rows 2i, 2i + 1 for DOF i, so that each rank owns its rows' embedding).
-int hermitian_negatives(MPI_Comm comm, Mat K, Mat Ks, Mat M, Mat G, double Omega, double w) {
+// Every column of K, Ks, M and G's rows is kept, zeros too, so that the pattern is the same
+// at every speed and MUMPS' analysis of the first count serves the later ones.
+struct HermitianInertia::Impl {
+    Impl(MPI_Comm c, Mat k, Mat ks, Mat m, Mat g) : comm(c), K(k), Ks(ks), M(m), G(g) {}
+    MPI_Comm comm;
+    Mat K, Ks, M, G;
+    Mat E = nullptr;
+    Factor f;
+    ~Impl() {
+        if (E) MatDestroy(&E);
+    }
+};
+
+HermitianInertia::HermitianInertia(MPI_Comm comm, Mat K, Mat Ks, Mat M, Mat G)
+    : impl_(std::make_unique<Impl>(comm, K, Ks, M, G)) {}
+HermitianInertia::~HermitianInertia() = default;
+
+int HermitianInertia::negatives(double Omega, double w) {
+    Impl& s = *impl_;
     PetscInt first = 0, end = 0, n = 0;
-    petsc_check(MatGetOwnershipRange(K, &first, &end), "MatGetOwnershipRange");
-    petsc_check(MatGetSize(K, &n, nullptr), "MatGetSize");
+    petsc_check(MatGetOwnershipRange(s.K, &first, &end), "MatGetOwnershipRange");
+    petsc_check(MatGetSize(s.K, &n, nullptr), "MatGetSize");
     const PetscInt nloc = end - first;
     std::vector<PetscInt> rows(static_cast<size_t>(2 * nloc) + 1, 0), cols;
     std::vector<PetscScalar> vals;
@@ -102,7 +128,7 @@ int hermitian_negatives(MPI_Comm comm, Mat K, Mat Ks, Mat M, Mat G, double Omega
         row.clear();
         const PetscInt gi = first + k;
         const std::pair<Mat, std::pair<double, double>> parts[] = {
-            {K, {1.0, 0.0}}, {Ks, {Omega * Omega, 0.0}}, {M, {-w * w, 0.0}}, {G, {0.0, -2.0 * Omega * w}}};
+            {s.K, {1.0, 0.0}}, {s.Ks, {Omega * Omega, 0.0}}, {s.M, {-w * w, 0.0}}, {s.G, {0.0, -2.0 * Omega * w}}};
         for (const auto& [A, scale] : parts) {
             PetscInt nc = 0;
             const PetscInt* c = nullptr;
@@ -134,26 +160,31 @@ int hermitian_negatives(MPI_Comm comm, Mat K, Mat Ks, Mat M, Mat G, double Omega
             rows[static_cast<size_t>(2 * k + half) + 1] = static_cast<PetscInt>(cols.size());
         }
     }
-    Mat E = nullptr;
-    petsc_check(MatCreateMPIAIJWithArrays(comm, 2 * nloc, 2 * nloc, 2 * n, 2 * n, rows.data(), cols.data(), vals.data(), &E),
-                "the Hermitian embedding of P");
-    cols = {};
-    vals = {};
-    petsc_check(MatSetOption(E, MAT_SYMMETRIC, PETSC_TRUE), "MatSetOption");
-    PetscInt neg = 0;
-    try {
-        Factor f;
-        f.factorize(comm, E, true, "the LDL^T of P(omega_max)'s embedding");
-        neg = f.negatives();
-    } catch (...) {
-        MatDestroy(&E);
-        throw;
+    if (!s.E) {
+        petsc_check(
+            MatCreateMPIAIJWithArrays(s.comm, 2 * nloc, 2 * nloc, 2 * n, 2 * n, rows.data(), cols.data(), vals.data(), &s.E),
+            "the Hermitian embedding of P");
+        petsc_check(MatSetOption(s.E, MAT_SYMMETRIC, PETSC_TRUE), "MatSetOption");
+        cols = {};
+        vals = {};
+        s.f.factorize(s.comm, s.E, true, "the LDL^T of P(omega_max)'s embedding");
+    } else {
+        petsc_check(MatUpdateMPIAIJWithArrays(s.E, 2 * nloc, 2 * nloc, 2 * n, 2 * n, rows.data(), cols.data(), vals.data()),
+                    "the Hermitian embedding of P");
+        cols = {};
+        vals = {};
+        s.f.refactorize(s.E, "the LDL^T of P(omega_max)'s embedding");
     }
-    MatDestroy(&E);
+    const PetscInt neg = s.f.negatives();
     if (neg % 2 != 0)
         throw NumericalError("inertia of a Hermitian matrix's real embedding is odd (" + std::to_string(neg) +
                              "): the matrix is not Hermitian");
     return static_cast<int>(neg / 2);
+}
+
+int hermitian_negatives(MPI_Comm comm, Mat K, Mat Ks, Mat M, Mat G, double Omega, double w) {
+    HermitianInertia h(comm, K, Ks, M, G);
+    return h.negatives(Omega, w);
 }
 
 // The distributed full model: this rank's rows of K, Ks, G, M (PETSc) and of every vector,
@@ -167,10 +198,12 @@ struct DistributedGyroSolver::Impl final : solve::GyroFullModel {
     Vec vin = nullptr, vout = nullptr;  // arrays placed per product
     const io::SparseReal* M0 = nullptr;
     Factor kshift, mass;
+    mutable std::unique_ptr<HermitianInertia> inertia;  // kept from speed to speed
     std::unique_ptr<solve::ReducedGyroMethod> method;
 
     ~Impl() override {
         method.reset();
+        inertia.reset();
         for (Mat* A : {&Ks, &G})
             if (*A) MatDestroy(A);
         for (Vec* v : {&vin, &vout})
@@ -295,7 +328,8 @@ struct DistributedGyroSolver::Impl final : solve::GyroFullModel {
     }
 
     int hermitian_negatives(double Omega, double w) const override {
-        return distributed::hermitian_negatives(comm, km.K, Ks, km.M, G, Omega, w);
+        if (!inertia) inertia = std::make_unique<HermitianInertia>(comm, km.K, Ks, km.M, G);
+        return inertia->negatives(Omega, w);
     }
 };
 

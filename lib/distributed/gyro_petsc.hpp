@@ -39,6 +39,20 @@ struct DistributedGyroMatrices {
 // (-w, w) are twice as many.
 int hermitian_negatives(MPI_Comm comm, Mat K, Mat Ks, Mat M, Mat G, double Omega, double w);
 
+// The same count at speed after speed: the embedding's factor kept, so that MUMPS analyses
+// its pattern once (the first count) and each later one is a numerical factorisation only.
+// The matrices are the caller's and must outlive it.
+class HermitianInertia {
+public:
+    HermitianInertia(MPI_Comm comm, Mat K, Mat Ks, Mat M, Mat G);
+    ~HermitianInertia();
+    int negatives(double Omega, double w);  // collective
+
+private:
+    struct Impl;
+    std::unique_ptr<Impl> impl_;
+};
+
 class DistributedGyroSolver {
 public:
     // Collective. `M0` is rank 0's whole M (the roots' shapes are normalised with it there,
