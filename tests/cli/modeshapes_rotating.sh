@@ -10,7 +10,7 @@
 #  - Model 3: a root of one harmonic, seen at the fixed-frame root's frequency (the identity;
 #    the two frames of Model 3 agree to the solver's precision).
 #  - A 3-lobed wheel (27 sectors, turning with it): only h0 + 3 j in a root, and the shares
-#    those of campbell --harmonic-content.
+#    those of a DFT of the exported shapes computed here (not the library's ring transform).
 #  - A fixed-frame container: no shares, no 'rotating' in the names.
 . "$(dirname "$0")/lib.sh"
 require profile2mesh extrude3d assemble modes campbell modeshapes
@@ -110,7 +110,7 @@ g3=$(compare_fixed arot.shares afix.tsv)
 note "Model 3: fixed-frame frequency of the share against the fixed-frame root: $g3"
 awk -v a="$g3" 'BEGIN { exit !(a ~ /^[0-9.e+-]+$/ && a + 0 <= 1e-8) }' && pass || fail "Model 3: the shares are not at the fixed-frame roots ($g3)"
 
-# (3) A 3-lobed wheel turning with its asymmetry, against campbell --harmonic-content.
+# (3) A 3-lobed wheel turning with its asymmetry: its shares against their own DFT.
 extrude3d -i s.mat --sectors 27 --perturb rim-radius:3:1e-3 2> make.err |
     assemble --model fe3d --asymmetry rotating -o p.mat 2>> make.err || { fail "lobed matrices"; show make.err; finish; }
 campbell -i p.mat --speed 300 --fmax 800 --frame rotating -o prot.mat 2> make.err &&
@@ -122,16 +122,99 @@ shares p.vtu p.shares
 awk_check "lobed wheel: only h0 + 3 j, the weights summing to 1, and coupling" p.shares \
     'NR > 1 { if (!($1 in h0)) h0[$1] = $2; if (($2 - h0[$1]) % 3 != 0) print "class", $0; w[$1] += $3; if (n[$1]++) sec++ }
      END { for (r in w) if ((w[r] - 1) ^ 2 > 1e-16) print r, "sum", w[r]; if (sec < 4) print "secondary shares:", sec }'
-# The same rows as campbell --harmonic-content (root number, harmonic, weight, frequency,
-# direction), in the same order; and each frequency |f_rot + h Omega / 2 pi| from the root's.
-awk_check "lobed wheel: the shares are campbell --harmonic-content's" hc.tsv \
-    'BEGIN { while ((getline l < "p.shares") > 0) if (n++) { split(l, a, "\t"); split(a[1], r, "_"); row[n - 1] = (r[2] + 0) "\t" a[2] "\t" a[3] "\t" a[4] "\t" a[5] } }
-     NR > 1 { k++; split(row[k], s, "\t")
-              d = $10 == "forward" ? 1 : $10 == "backward" ? -1 : 0
-              if (s[1] != $3 || s[2] != $7 || (s[3] - $8) ^ 2 > (1e-8 * $8) ^ 2 + 1e-24 || (s[4] - $9) ^ 2 > 1e-12 || s[5] != d) print "row", k, row[k], "|", $0
-              f = $6 + $7 * $2 / (2 * 3.141592653589793); f = f < 0 ? -f : f
-              if ((f - s[4]) ^ 2 > 1e-10) print "frequency", row[k], f }
-     END { if (k != n - 1 || k < 20) print "rows:", k, n - 1 }'
+# The shares against a computation of their own from what the VTU holds (not the ring
+# transform of lib/analysis): the points' angles give the stations, the hexahedra's edges
+# between stations the rings, the rings' mean (r, z) the section (the lobes average out on
+# 27 stations) and its HRZ-lumped masses int N_a N_b r dA (2 x 2 Gauss, docs/rotating-frame.md
+# §5: "lumped section masses"); each root's _re + i _im turned into (u_r, u_t, u_z) and its
+# DFT over the stations taken directly, content exp(i h theta) with h signed in (-N/2, N/2].
+# Both are double-precision sums of the same energies: they agree to 1e-6 of a share + 1e-15
+# (measured 7e-11). A sign of h, a component, a ring or a weight wrong moves the lobed
+# wheel's +-3 shares (9.97e-6 and 9.93e-6 in root 3) apart by 4e-3 or more.
+cat > shares_dft.py << 'PYEOF'
+import sys, math, meshio, numpy as np
+m = meshio.read(sys.argv[1]); N = int(sys.argv[2])
+P = m.points
+# Stations from the coordinates: the rim-radius lobes move nodes radially only.
+th = np.arctan2(P[:, 1], P[:, 0])
+k = np.rint(th * N / (2 * math.pi)).astype(int) % N
+off = np.angle(np.exp(1j * (th - 2 * math.pi * k / N)))
+assert np.abs(off).max() < 1e-9, 'a node off the stations: %g rad' % np.abs(off).max()
+r = np.hypot(P[:, 0], P[:, 1]); z = P[:, 2]
+# Rings: a hexahedron's edges between its two stations join the same section node's nodes
+# (union-find over them); each ring must hold one node per station.
+hexes = m.cells_dict['hexahedron']
+up = list(range(len(P)))
+def root(a):
+    while up[a] != a: up[a] = up[up[a]]; a = up[a]
+    return a
+for c in hexes:
+    for i in range(4):
+        a, b = c[i], c[i + 4]
+        assert (k[b] - k[a]) % N in (1, N - 1), 'hexahedron edge within a station'
+        up[root(a)] = root(b)
+roots = sorted({root(a) for a in range(len(P))}); S = len(roots)
+ring = np.array([roots.index(root(a)) for a in range(len(P))])
+assert len(P) == N * S and all(sorted(k[ring == j]) == list(range(N)) for j in range(S)), 'rings not one node a station'
+idx = np.zeros((N, S), dtype=int); idx[k, ring] = np.arange(len(P))
+# The section: mean (r, z) over each ring (the cos(3 theta) lobes average out on 27 stations),
+# its Q4s the station-0 faces of the first sector's hexahedra.
+rs = r[idx].mean(axis=0); zs = z[idx].mean(axis=0)
+w = np.zeros(S)
+g = 1 / math.sqrt(3)
+for c in hexes:
+    if set(k[c]) != {0, 1}: continue
+    q = [ring[a] for a in c if k[a] == 0]
+    if len(q) != 4: continue
+    # HRZ: the diagonal of the section's consistent mass int N_a N_b r dA (2 x 2 Gauss),
+    # scaled to the element's mass.
+    mm = np.zeros((4, 4))
+    for xi in (-g, g):
+        for eta in (-g, g):
+            Nn = 0.25 * np.array([(1 - xi) * (1 - eta), (1 + xi) * (1 - eta), (1 + xi) * (1 + eta), (1 - xi) * (1 + eta)])
+            dxi = 0.25 * np.array([-(1 - eta), 1 - eta, 1 + eta, -(1 + eta)])
+            deta = 0.25 * np.array([-(1 - xi), -(1 + xi), 1 + xi, 1 - xi])
+            J = abs(dxi @ rs[q] * (deta @ zs[q]) - deta @ rs[q] * (dxi @ zs[q]))
+            mm += np.outer(Nn, Nn) * (Nn @ rs[q]) * J
+    w[q] += np.diag(mm) * mm.sum() / np.trace(mm)
+assert (w > 0).all(), 'a section node without mass'
+t = 2 * math.pi * np.arange(N) / N
+h = np.array([j if 2 * j <= N else j - N for j in range(N)])
+E = np.exp(-1j * np.outer(h, t))   # row h: content exp(i h theta)
+d = m.field_data
+names = sorted({n[:-len('_harmonic')] for n in d if n.endswith('_harmonic')})
+worst, count, bad = 0.0, 0, []
+for n in names:
+    u = m.point_data[n + '_re'] + 1j * m.point_data[n + '_im']
+    ux, uy, uz = u[idx, 0], u[idx, 1], u[idx, 2]
+    c, s = np.cos(t)[:, None], np.sin(t)[:, None]
+    e = np.zeros(N)
+    for comp in (c * ux + s * uy, -s * ux + c * uy, uz):
+        e += (np.abs(E @ comp) ** 2) @ w
+    e /= e.sum()
+    mine = {int(hh): ee for hh, ee in zip(h, e)}
+    listed = dict(zip((int(x) for x in d[n + '_harmonic']), d[n + '_weight']))
+    for hh, ee in mine.items():
+        if hh in listed:
+            err = abs(listed[hh] - ee) / ee; worst = max(worst, err); count += 1
+            if abs(listed[hh] - ee) > 1e-6 * ee + 1e-15: bad.append('%s h %d: %.9e listed, %.9e by the DFT' % (n, hh, listed[hh], ee))
+        elif ee >= 1.01e-10: bad.append('%s h %d: %.3e by the DFT, not listed' % (n, hh, ee))
+    bad += ['%s h %d listed, not a harmonic of the ring' % (n, hh) for hh in listed if hh not in mine]
+print('\n'.join(bad[:5]) if bad else '%d %.2e' % (count, worst))
+PYEOF
+dft=$($PY shares_dft.py p.vtu 27 2> py.err) || { fail "the DFT of the lobed wheel's shapes"; show py.err; }
+note "lobed wheel: the shares against the DFT of the exported shapes: $dft (shares compared, largest relative gap)"
+awk -v a="$dft" 'BEGIN { exit !(split(a, f, " ") == 2 && f[1] >= 20 && f[2] ~ /^[0-9.e+-]+$/) }' && pass ||
+    fail "lobed wheel: the field data's shares are not the DFT of the shapes: $dft"
+# Each share's frequency |f_rot + h Omega / 2 pi| and direction (exp(i (h theta - 2 pi f t))
+# travels towards +theta when f / h > 0) from its root's frequency and the speed
+# (campbell --harmonic-content: the root's columns, not its shares).
+awk_check "lobed wheel: each share's fixed-frame frequency and direction from its root's" p.shares \
+    'BEGIN { while ((getline l < "hc.tsv") > 0) if (m++) { split(l, a, "\t"); f_rot[a[3]] = a[6]; Om = a[2] } }
+     NR > 1 { split($1, r, "_"); k = r[2] + 0; if (!(k in f_rot)) { print "no root", $0; next }
+              f = f_rot[k] + $2 * Om / (2 * 3.141592653589793); d = ($2 == 0 || f == 0) ? 0 : f / $2 > 0 ? 1 : -1
+              f = f < 0 ? -f : f; if ((f - $4) ^ 2 > 1e-10 || d != $5) print "share", $0, "expected", f, d; n++ }
+     END { if (n < 20) print "rows:", n }'
 note "lobed wheel: $(awk -F'\t' 'NR > 1 && $3 < 0.5' p.shares | wc -l) secondary shares in 9 roots"
 
 # (4) The fixed frame: no shares, names without the frame.
