@@ -3,8 +3,8 @@
 # continued EN ISO 3095 limit roughness, the chain run to 11.3 kHz (the 10 kHz band's top is
 # 11.22 kHz). Checks: the 21 bands 100 Hz .. 10 kHz; on the UIC60 track the rail and the
 # sleepers omitted (nan, with a warning) exactly in the bands above the rail's shear cut-on
-# (5116 Hz), the totals over the bands below; energy (radiated <= put in) in every band to
-# 10 kHz; on a lighter rail whose beam reaches 10 kHz (cut-on 12.6 kHz) nothing omitted and
+# (5116 Hz), the totals energy sums over the bands below (IEC A-weights, bounds, additivity,
+# +6.02 dB for twice the roughness); energy (radiated <= put in) in every band to 10 kHz; on a lighter rail whose beam reaches 10 kHz (cut-on 12.6 kHz) nothing omitted and
 # twice the decay rate 3.01 dB less from the rail and the sleepers in every band, the 6.3, 8
 # and 10 kHz bands included, the wheel unchanged.
 . "$(dirname "$0")/lib.sh"
@@ -33,13 +33,46 @@ energy() { awk -F'\t' 'function p(x) { return (x == "-" || x == "nan") ? 0 : 10 
     NR > 1 { w = p($3) + p($4) + p($5) + p($6) + p($7); if (!(w < p($9) / 10)) bad = $1 }
     END { if (bad != "") print "band " bad; exit bad != "" }' "$1"; }
 energy b.tsv && pass || { fail "UIC60: radiated power not 10 dB below the input"; show b.tsv 25; }
-# The totals: over the 18 complete bands, the wheel's too (A-weighted sums of the table's levels).
+# The totals, against properties rather than their formula. (a) A_db against the IEC 61672-1
+# table (nominal bands, 0.1 dB steps: within 0.05 dB + print). (b) An energy sum lies between
+# its largest term and that times the number of terms: for every component and the total, LWA
+# and LpA, max_k (L_k + A_k) <= total <= that + 10 log10 n over the n = 18 complete bands; the
+# totals are numbers (the 3 nan bands skipped). (c) Incoherent powers add and A-weighting is
+# linear in power: each total is the power sum of the components' totals (each computed from
+# its own band column; a component summed over other bands than the total's breaks it: the
+# wheel's top 3 bands move LWA_wheel_axial by 0.27 dB). (d) The model is linear in the
+# roughness: twice its amplitude (+20 log10 2 on every level of the .rough file) raises every
+# band level, the power input and every total by 6.0206 dB (printed to 1e-3 dB), the decay
+# rates and the A-weights unchanged.
 run_ok "totals, UIC60" -- rollnoise -i i.mat --track t.mat --wheel axi.mat --totals -o tot.tsv
-awk -F'\t' 'function a(x, f) { return 10 ^ ((x + f) / 10) }
-    NR == FNR { if (FNR > 1 && $8 != "nan") { s += a($8, $2); w += a($3, $2) }; next }
-    FNR == 2 { d = $7 - 10 * log(s) / log(10); e = $2 - 10 * log(w) / log(10); if (d < 0) d = -d; if (e < 0) e = -e
-               exit !(d < 0.002 && e < 0.002) }' b.tsv tot.tsv && pass ||
-    { fail "UIC60: the A-weighted totals are not those of the complete bands"; show tot.tsv; }
+awk -F'\t' 'BEGIN { split("-19.1 -16.1 -13.4 -10.9 -8.6 -6.6 -4.8 -3.2 -1.9 -0.8 0 0.6 1.0 1.2 1.3 1.2 1.0 0.5 -0.1 -1.1 -2.5", iec, " ") }
+    NR > 1 { d = $2 - iec[NR - 1]; if (d * d > 0.0506 ^ 2) print "A-weighting", $1, $2, "IEC", iec[NR - 1] }
+    END { if (NR != 22) print "bands", NR - 1 }' b.tsv > a.bad
+[ ! -s a.bad ] && pass || { fail "UIC60: A_db is not IEC 61672-1's"; show a.bad; }
+awk -F'\t' 'function x(v) { return 10 ^ (v / 10) }
+    NR == FNR { if (FNR > 1) for (i = 3; i <= 15; i++) if ($i != "-" && $i != "nan" && $(i < 10 ? 8 : 15) != "nan") {
+                    v = $i + $2; if (!(i in m) || v > m[i]) m[i] = v; n[i]++ }
+                next }
+    FNR == 2 { for (i = 3; i <= 15; i++) { if (i == 9 || !(i in m)) continue
+                   t = $(i < 9 ? i - 1 : i - 2); ub = m[i] + 10 * log(n[i]) / log(10)
+                   if (!(t >= m[i] - 0.001 && t <= ub + 0.001)) print "column", i, "total", t, "not in", m[i], ub, "(" n[i] " bands)" }
+               if (n[8] != 18 || n[15] != 18) print "complete bands:", n[8], n[15]
+               for (j = 0; j <= 6; j += 6) { s = 0; for (i = 2 + j; i <= 6 + j; i++) if ($i != "-") s += x($i)
+                   d = $(7 + j) - 10 * log(s) / log(10); if (d * d > 0.002 ^ 2) print "column", 7 + j, $(7 + j), "components", 10 * log(s) / log(10) } }' \
+    b.tsv tot.tsv > tot.bad
+[ ! -s tot.bad ] && pass || { fail "UIC60: the A-weighted totals are not energy sums of the complete bands"; show tot.bad; show tot.tsv; }
+awk 'NR == 1 { print; next } { printf "%s %.9f\n", $1, $2 + 20 * log(2) / log(10) }' wide.rough > wide2.rough
+run_ok "interaction, UIC60, twice the roughness" -- interaction --wheel f0.mat --speed 200 --track t.mat --mesh w.mat --roughness wide2.rough -o i2.mat
+run_ok "bands, twice the roughness" -- rollnoise -i i2.mat --track t.mat --wheel axi.mat --tsv -o b2.tsv
+run_ok "totals, twice the roughness" -- rollnoise -i i2.mat --track t.mat --wheel axi.mat --totals -o tot2.tsv
+six() {  # six FILE1 FILE2 FIRST_LEVEL LAST_LEVEL MIN_COUNT: prints what does not move by 6.0206 dB (others: unchanged)
+    paste "$1" "$2" | awk -F'\t' -v first="$3" -v last="$4" -v min="$5" 'NR == 1 { n = NF / 2; next }
+        { for (i = 1; i <= n; i++) { a = $i; b = $(i + n)
+              if (a == "nan" || a == "-" || i < first || i > last) { if (b != a) print "changed", $1, i, a, b; continue }
+              d = b - a - 20 * log(2) / log(10); if (d * d > 0.0011 ^ 2) print "not 6.0206 dB", $1, i, a, b; k++ } }
+        END { if (k < min) print "levels compared:", k }'; }
+six b.tsv b2.tsv 3 15 200 > lin.bad; six tot.tsv tot2.tsv 2 13 10 >> lin.bad
+[ ! -s lin.bad ] && pass || { fail "UIC60: twice the roughness does not raise every level by 6.02 dB"; show lin.bad; }
 
 # ---- the lighter rail: nothing omitted; twice the decay rate, 3.01 dB less, every band
 run_ok "bands, lighter rail" -- rollnoise -i il.mat --track tl.mat --wheel axi.mat --tsv -o l.tsv
