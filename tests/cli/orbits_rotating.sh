@@ -8,11 +8,13 @@
 #    measured here 6.2e-5 on the frequencies, 1.0e-5 on the ellipses, bound 5e-4).
 #  - Model 2 (fixed-frame modes as basis) gives the same rows as Model 1.
 #  - A 3-lobed wheel (27 sectors, turning with it): only h0 + 3 j appears in a root, the
-#    weights (shares of the point's mean square) sum to 1 less the shares below the floor
-#    1e-6, and the lobes do couple (secondary harmonics listed).
+#    weights (shares of the point's mean square) and ellipses are those of a DFT of the
+#    exported shapes on the contact circle computed here, and the lobes do couple
+#    (secondary harmonics listed).
 #  - A point off the nodes is refused (the ring carries the harmonics).
 . "$(dirname "$0")/lib.sh"
-require profile2mesh extrude3d assemble campbell orbits
+require profile2mesh extrude3d assemble campbell orbits modeshapes
+PY=/usr/bin/python3
 
 profile2mesh --size 60 -o s.mat 2> make.err || { fail "profile2mesh"; show make.err; finish; }
 extrude3d -i s.mat --sectors 25 2> make.err | assemble --model fe3d -o w.mat 2>> make.err ||
@@ -77,9 +79,57 @@ campbell -i p.mat --speed 300 --fmax 800 --frame rotating -o prot.mat 2> make.er
     { fail "campbell lobed"; show make.err; finish; }
 run_ok "orbits, lobed wheel" -- orbits -i prot.mat --roots 1:9 --tsv && cp run.out lobed.tsv
 # Rows of a root come largest weight first: h0 is its first row's harmonic.
-awk -F'\t' 'NR > 1 { if (!($1 in h0)) h0[$1] = $7; d = $7 - h0[$1]; if (d % 3 != 0) bad = 1; w[$1] += $8; if (n[$1]++) sec++ }
-    END { for (r in w) if (w[r] > 1 + 1e-8 || w[r] < 1 - 27e-6) bad = 1; exit bad || sec < 4 }' lobed.tsv &&
-    pass || fail "lobed wheel: a harmonic outside its root's class mod 3, weights not summing to 1, or no coupling"
+awk -F'\t' 'NR > 1 { if (!($1 in h0)) h0[$1] = $7; d = $7 - h0[$1]; if (d % 3 != 0) bad = 1; if (n[$1]++) sec++ }
+    END { exit bad || sec < 4 }' lobed.tsv &&
+    pass || fail "lobed wheel: a harmonic outside its root's class mod 3, or no coupling"
+# The weights and ellipses against a computation of their own from the shapes as modeshapes
+# exports them (the nodes' displacements, not lib/analysis/orbit's ring interpolation): on
+# the contact circle (the VTU's contact_nodes, 27 nodes, P the one at theta = 0) the
+# cylindrical components' DFT C_h = (1 / Nr) sum_a e^{-i h beta_a} c_a; the weight of h is
+# |C_h|^2 / sum |C_h|^2 and its ellipse the singular values of [Re C_h, Im C_h] (scale-free:
+# the axis ratio, and the semi-major axis relative to the root's first row, since the two
+# files scale the root differently). Double-precision sums of the same field: the weights
+# agree to 1e-6 (measured 2.2e-10), the ellipses to 1e-5 (the .tsv's 7 digits; measured
+# 2.8e-7); a harmonic the DFT finds at 1.01e-6 or more must be listed. The lobes' +-3 terms
+# (1.129e-5 and 1.118e-5 in root 3) tell a sign of h or of theta apart by 1 %.
+$PY -c 'import meshio' 2> /dev/null || fail "$PY has no meshio"
+cat > orbit_dft.py << 'PYEOF'
+import sys, math, meshio, numpy as np
+m = meshio.read(sys.argv[1]); rows = [l.rstrip('\n').split('\t') for l in open(sys.argv[2])][1:]
+ring = np.flatnonzero(m.point_data['contact_nodes'] > 0)
+P = m.points[ring]; beta = np.arctan2(P[:, 1], P[:, 0]); Nr = len(ring)
+assert Nr % 2 == 1 and np.abs(beta).min() < 1e-12, 'an odd ring through theta = 0 expected'
+h = np.arange(-(Nr // 2), Nr // 2 + 1)
+E = np.exp(-1j * np.outer(h, beta)) / Nr
+c, s = np.cos(beta), np.sin(beta)
+worst, count, bad = [0.0, 0.0], 0, []
+for num in sorted({int(r[0]) for r in rows}):
+    name = [n[:-3] for n in m.point_data if n.startswith('root_%02d_' % num) and n.endswith('_re')]
+    assert len(name) == 1, 'root %d: %s' % (num, name)
+    u = m.point_data[name[0] + '_re'][ring] + 1j * m.point_data[name[0] + '_im'][ring]
+    C = E @ np.column_stack([c * u[:, 0] + s * u[:, 1], -s * u[:, 0] + c * u[:, 1], u[:, 2]])  # C_h (r, t, z)
+    e = (np.abs(C) ** 2).sum(axis=1); wts = e / e.sum()
+    # The ellipse of term h: the singular values of [Re C_h, Im C_h] (theta_P = 0).
+    ax = [np.linalg.svd(np.column_stack([v.real, v.imag]), compute_uv=False) for v in C]
+    mine = dict(zip(h.tolist(), zip(wts, ax)))
+    mine_rows = [r for r in rows if int(r[0]) == num]
+    a0 = mine[int(mine_rows[0][6])][1][0]; r0 = float(mine_rows[0][10])
+    for r in mine_rows:
+        hh, w, a, b = int(r[6]), float(r[7]), float(r[10]), float(r[11])
+        if hh not in mine: bad.append('root %d h %d not a harmonic of the ring' % (num, hh)); continue
+        mw, (ma, mb) = mine[hh]
+        ew = abs(w - mw) / mw; eo = max(abs(a / r0 - ma / a0) / (ma / a0), abs(b / a - mb / ma))
+        worst = [max(worst[0], ew), max(worst[1], eo)]; count += 1
+        if ew > 1e-6 or eo > 1e-5: bad.append('root %d h %d: weight %g semi-axes %g %g, by the DFT %g, %g %g' % (num, hh, w, a / r0, b / a, mw, ma / a0, mb / ma))
+    listed = {int(r[6]) for r in mine_rows}
+    bad += ['root %d h %d: weight %.3e by the DFT, not listed' % (num, hh, mine[hh][0]) for hh in mine if hh not in listed and mine[hh][0] >= 1.01e-6]
+print('\n'.join(bad[:5]) if bad else '%d %.2e %.2e' % (count, worst[0], worst[1]))
+PYEOF
+run_ok "modeshapes, lobed wheel" -- modeshapes -i prot.mat --modes 1:9 -o p.vtu
+dft=$($PY orbit_dft.py p.vtu lobed.tsv 2> py.err) || { fail "the DFT of the lobed wheel's shapes on the contact circle"; show py.err; }
+note "lobed wheel: rows against the DFT on the contact circle: $dft (rows, largest gap on the weights, on the ellipses)"
+awk -v a="$dft" 'BEGIN { exit !(split(a, f, " ") == 3 && f[1] >= 15 && f[2] ~ /^[0-9.e+-]+$/ && f[3] ~ /^[0-9.e+-]+$/) }' && pass ||
+    fail "lobed wheel: the orbits' weights or ellipses are not those of the DFT on the contact circle: $dft"
 note "lobed wheel: $(awk -F'\t' 'NR > 1 && $8 < 0.5' lobed.tsv | wc -l) secondary harmonics in 9 roots"
 
 # The container carries the same rows.
