@@ -38,12 +38,12 @@ energy b.tsv && pass || { fail "UIC60: radiated power not 10 dB below the input"
 # its largest term and that times the number of terms: for every component and the total, LWA
 # and LpA, max_k (L_k + A_k) <= total <= that + 10 log10 n over the n = 18 complete bands; the
 # totals are numbers (the 3 nan bands skipped). (c) Incoherent powers add and A-weighting is
-# linear in power: each total is the power sum of the components' totals (each computed from
-# its own band column; a component summed over other bands than the total's breaks it: the
-# wheel's top 3 bands move LWA_wheel_axial by 0.27 dB). (d) The model is linear in the
-# roughness: twice its amplitude (+20 log10 2 on every level of the .rough file) raises every
-# band level, the power input and every total by 6.0206 dB (printed to 1e-3 dB), the decay
-# rates and the A-weights unchanged.
+# linear in power: LWA_total (LpA_total) is the power sum of the components' totals, each
+# computed from its own band column; a component summed over other bands than the total's
+# breaks it (the wheel's top 3 bands: LWA_wheel_axial +0.28 dB, the sum 0.14 dB off).
+# (d) The model is linear in the roughness: twice its amplitude (+20 log10 2 on every level
+# of the .rough file) raises every band level, the power input and every total by 6.0206 dB
+# (printed to 1e-3 dB), the decay rates and the A-weights unchanged.
 run_ok "totals, UIC60" -- rollnoise -i i.mat --track t.mat --wheel axi.mat --totals -o tot.tsv
 awk -F'\t' 'BEGIN { split("-19.1 -16.1 -13.4 -10.9 -8.6 -6.6 -4.8 -3.2 -1.9 -0.8 0 0.6 1.0 1.2 1.3 1.2 1.0 0.5 -0.1 -1.1 -2.5", iec, " ") }
     NR > 1 { d = $2 - iec[NR - 1]; if (d * d > 0.0506 ^ 2) print "A-weighting", $1, $2, "IEC", iec[NR - 1] }
