@@ -26,6 +26,14 @@ namespace {
 using Cplx = std::complex<double>;
 constexpr double kCluster = 1e-6;  // relative frequency gap of roots taken as one eigenspace
 
+// Whether two roots of these families make no event: the rigid motions among themselves. The
+// rigid motions of the free wheel are one eigenspace: at 0 in the fixed frame; in the rotating
+// frame the lateral translations and the fixed frame's zero tilt sit at Omega, a defective root
+// that the dense solver splits by round-off (~1e-5 relative). Which shapes of it come out, and
+// in which order, is round-off: between two of them there is no order change or approach to
+// locate, and a rigid root's pairing need not be sure (it can only be mistaken for another).
+bool no_event_between(Family a, Family b) { return a == Family::Rigid && b == Family::Rigid; }
+
 struct Root {
     double Omega = 0, kmh = 0;
     CampbellRoot c;  // labels and signed omega (vectors moved into z)
@@ -33,11 +41,7 @@ struct Root {
     int block = -1;
     int campbell = -1;
     double f() const { return c.freq_hz(); }
-    // The rigid motions of the free wheel are one eigenspace: at 0 in the fixed frame; in the
-    // rotating frame the lateral translations and the fixed frame's zero tilt sit at Omega, a
-    // defective root that the dense solver splits by round-off (~1e-5 relative). Among
-    // themselves they make no event, and their pairing need not be sure.
-    bool rigid() const { return c.label.family == Family::Rigid; }
+    Family family() const { return c.label.family; }
 };
 
 struct Step {
@@ -228,20 +232,19 @@ private:
     // pairing is unsure. Appends cur's points to their tracks and returns cur with tracks.
     Step advance(const Step& prev, Step cur, int depth) {
         const Eigen::MatrixXd S = scores(prev.roots, cur.roots);
-        // Roots enter and leave the band at its top, and the rigid zeros are one subspace:
-        // neither needs a sure pairing.
+        // Roots enter and leave the band at its top, the zeros are one subspace, and a rigid
+        // root makes no event with what it may be mistaken for: none needs a sure pairing.
         const double edge = 0.98 * o_.fmax_hz, zero = 1.0;
+        const auto unsure_root = [&](const Root& r, double best_mac) {
+            const double f = r.f();
+            return f < edge && f > zero && !no_event_between(r.family(), r.family()) && best_mac < o_.mac_sure;
+        };
+        const double none = -1;  // the best MAC of a root with nothing to pair with
         bool unsure = false;
-        for (Eigen::Index i = 0; i < S.rows() && !unsure; ++i) {
-            const double f = prev.roots[i].f();
-            if (f < edge && f > zero && !prev.roots[i].rigid() && (S.cols() == 0 || S.row(i).maxCoeff() < o_.mac_sure))
-                unsure = true;
-        }
-        for (Eigen::Index j = 0; j < S.cols() && !unsure; ++j) {
-            const double f = cur.roots[j].f();
-            if (f < edge && f > zero && !cur.roots[j].rigid() && (S.rows() == 0 || S.col(j).maxCoeff() < o_.mac_sure))
-                unsure = true;
-        }
+        for (Eigen::Index i = 0; i < S.rows() && !unsure; ++i)
+            unsure = unsure_root(prev.roots[i], S.cols() ? S.row(i).maxCoeff() : none);
+        for (Eigen::Index j = 0; j < S.cols() && !unsure; ++j)
+            unsure = unsure_root(cur.roots[j], S.rows() ? S.col(j).maxCoeff() : none);
         const double Op = prev.roots.empty() ? 0 : prev.roots[0].Omega, Oc = cur.roots.empty() ? Op : cur.roots[0].Omega;
         if (unsure && kmh(Oc - Op) > 2 * o_.min_step_kmh) {
             if (depth == 0) ++out_.refined_steps;
@@ -271,7 +274,7 @@ private:
             for (size_t j2 = j1 + 1; j2 < cur.roots.size(); ++j2) {
                 const int i1 = from[j1], i2 = from[j2];
                 if (i1 < 0 || i2 < 0) continue;
-                if (prev.roots[i1].rigid() && prev.roots[i2].rigid()) continue;
+                if (no_event_between(prev.roots[i1].family(), prev.roots[i2].family())) continue;
                 const double dp = prev.roots[i1].f() - prev.roots[i2].f(), dc = cur.roots[j1].f() - cur.roots[j2].f();
                 const double fs = std::max({prev.roots[i1].f(), cur.roots[j1].f(), 1.0});
                 const bool meet_p = std::abs(dp) <= kCluster * fs, meet_c = std::abs(dc) <= kCluster * fs;
@@ -551,7 +554,7 @@ private:
                     if (!(std::abs(g1) < std::abs(g0) && std::abs(g1) <= std::abs(g2))) continue;
                     if (std::abs(g1) > o_.gap_rel * std::max(A[k1].freq_hz, B[q1].freq_hz)) continue;
                     if (A[k1].freq_hz < 1.0 || B[q1].freq_hz < 1.0) continue;
-                    if (A[k1].family == Family::Rigid && B[q1].family == Family::Rigid) continue;
+                    if (no_event_between(A[k1].family, B[q1].family)) continue;
                     approach(a, b, A[k0], B[q0], A[k2], B[q2], blk);
                 }
             }
