@@ -50,3 +50,54 @@ built_in_wheel_h10() {
     timed mesh profile2mesh -o "$work/wheel.mesh.mat" &&
         timed axi10 assemble --harmonics 0:10 -i "$work/wheel.mesh.mat" -o "$work/wheel.axi.mat"
 }
+
+# ---- the MPI benches (slepc_wheelset.sh, slepc_scaling.sh, pep_vs_reduced.sh) ---------------
+# They read the tools from $bin. Each rank is its own process with its own peak (VmHWM): each
+# writes its own times, PREFIX.RANK, with ranks_timed.
+
+# mpi_bench SCRIPT TOOL...: OpenMPI allowed to run as root and to put more ranks than free
+# cores (the machine is shared), each TOOL (a path) and GNU time present, else exit 1; then
+# prints `uptime` (the load the figures were made under).
+mpi_bench() {
+    local script=$1 t
+    shift
+    export OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 OMPI_MCA_rmaps_base_oversubscribe=1
+    for t in "$@"; do
+        [ -x "$t" ] || { echo "$script: $t missing (build with EW_SLEPC)" >&2; exit 1; }
+    done
+    [ -x /usr/bin/time ] || { echo "$script: GNU time (/usr/bin/time) missing" >&2; exit 1; }
+    echo "uptime before: $(uptime)"
+}
+
+# ranks_timed PREFIX MPIRUN_ARG... -- CMD...: mpirun MPIRUN_ARG... CMD, each rank's
+# '%e %M %U %S' (wall s, peak RSS KiB, user s, system s) in PREFIX.RANK.
+ranks_timed() {
+    local prefix=$1 opts=()
+    shift
+    while [ "$1" != -- ]; do
+        opts+=("$1")
+        shift
+    done
+    shift
+    mpirun "${opts[@]}" sh -c '/usr/bin/time -f "%e %M %U %S" -o "$0.$OMPI_COMM_WORLD_RANK" "$@"' "$prefix" "$@"
+}
+
+# time_mb FILE, time_cpu FILE: peak MB and CPU s (user + system) of a '%e %M %U %S' file.
+time_mb() { awk '{ printf "%.0f", $2 / 1024 }' "$1"; }
+time_cpu() { awk '{ printf "%.1f", $3 + $4 }' "$1"; }
+# ranks_wall PREFIX: the slowest rank's wall s (the run's).
+ranks_wall() { cat "$1".[0-9]* | awk '{ if ($1 > m) m = $1 } END { print m }'; }
+# per_rank FN PREFIX NP [SEP]: FN of each rank's time file, SEP-separated (default ", ").
+per_rank() {
+    local out="" r sep=${4:-, }
+    for r in $(seq 0 $(($3 - 1))); do out="$out${out:+$sep}$($1 "$2.$r")"; done
+    echo "$out"
+}
+
+# built_in_fe3d FILE SECTORS [SIZE]: Model 1 of the built-in wheel (profile2mesh --size SIZE,
+# extrude3d --sectors SECTORS) in FILE.
+built_in_fe3d() {
+    "$bin/profile2mesh" ${3:+--size "$3"} | "$bin/extrude3d" --sectors "$2" | "$bin/assemble" --model fe3d -o "$1"
+}
+# dof_of FILE: the DOF count of a container's matrices (the rows of its M).
+dof_of() { "$bin/matinfo" "$1" | awk '$1 == "M" { split($3, s, "x"); print s[1] }'; }

@@ -19,6 +19,7 @@
 # phases and number of solves. Prints `uptime` before and after (the machine is shared).
 set -euo pipefail
 here=$(cd "$(dirname "$0")" && pwd)
+. "$here/lib_timing.sh"  # mpi_bench, ranks_timed, ranks_wall, per_rank, time_mb, time_cpu, built_in_fe3d, dof_of
 build=${1:-$here/../build}
 work=${2:-$(mktemp -d)}
 mkdir -p "$work"
@@ -26,26 +27,13 @@ bin=$build/bin
 pep=$build/bench/bench_pep
 speed=${SPEED:-300}
 fmax=${FMAX:-2000}
-export OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 OMPI_MCA_rmaps_base_oversubscribe=1
-for t in "$bin/profile2mesh" "$bin/extrude3d" "$bin/assemble" "$bin/campbell" "$bin/matinfo" "$bin/eulerwheel-slepc" "$pep"; do
-    [ -x "$t" ] || { echo "pep_vs_reduced: $t missing (build with EW_SLEPC)" >&2; exit 1; }
-done
-[ -x /usr/bin/time ] || { echo "pep_vs_reduced: GNU time (/usr/bin/time) missing" >&2; exit 1; }
-echo "uptime before: $(uptime)"
-mb() { awk '{ printf "%.0f", $2 / 1024 }' "$1"; }
-cpu() { awk '{ printf "%.1f", $3 + $4 }' "$1"; }
-wall() { cat "$@" | awk '{ if ($1 > m) m = $1 } END { print m }'; }
-per_rank() { # per_rank FN TAG NP: FN of each rank's time file, comma-separated
-    local out="" r
-    for r in $(seq 0 $(($3 - 1))); do out="$out${out:+, }$($1 "$2.$r")"; done
-    echo "$out"
-}
+mpi_bench pep_vs_reduced "$bin"/{profile2mesh,extrude3d,assemble,campbell,matinfo,eulerwheel-slepc} "$pep"
 for c in ${CASES:-24:40 48}; do
     sectors=${c%%:*}
     size=$([ "$c" != "$sectors" ] && echo "${c#*:}" || true)
     tag=$work/s$sectors
-    "$bin/profile2mesh" ${size:+--size "$size"} | "$bin/extrude3d" --sectors "$sectors" | "$bin/assemble" --model fe3d -o "$tag.fe3d.mat"
-    dof=$("$bin/matinfo" "$tag.fe3d.mat" | awk '$1 == "M" { split($3, s, "x"); print s[1] }')
+    built_in_fe3d "$tag.fe3d.mat" "$sectors" "$size"
+    dof=$(dof_of "$tag.fe3d.mat")
     echo
     echo "## $sectors sectors${size:+, --size $size}: $dof DOF, $speed km/h, roots below $fmax Hz"
     if [ "${ACCURACY:-1}" != 0 ]; then
@@ -78,16 +66,14 @@ for c in ${CASES:-24:40 48}; do
         for spd in ${TIMED:-$speed}; do
         for np in ${NP:-1 2}; do
             load=$(cut -d' ' -f1 /proc/loadavg)
-            mpirun -np "$np" sh -c '/usr/bin/time -f "%e %M %U %S" -o "$0.t.red$1.$OMPI_COMM_WORLD_RANK" "$2/campbell" --backend slepc --speed "$3" --fmax "$4" -i "$0.fe3d.mat" -o "$0.red$1.mat"' \
-                "$tag" "$np" "$bin" "$spd" "$fmax"
-            echo "| $rep | $spd | reduced | $np | $load | $(wall "$tag".t.red$np.*) | $(per_rank cpu "$tag.t.red$np" "$np") | $(per_rank mb "$tag.t.red$np" "$np") | - | - |"
+            ranks_timed "$tag.t.red$np" -np "$np" -- "$bin/campbell" --backend slepc --speed "$spd" --fmax "$fmax" -i "$tag.fe3d.mat" -o "$tag.red$np.mat"
+            echo "| $rep | $spd | reduced | $np | $load | $(ranks_wall "$tag.t.red$np") | $(per_rank time_cpu "$tag.t.red$np" "$np") | $(per_rank time_mb "$tag.t.red$np" "$np") | - | - |"
             load=$(cut -d' ' -f1 /proc/loadavg)
-            mpirun -np "$np" sh -c '/usr/bin/time -f "%e %M %U %S" -o "$0.t.pep$1.$OMPI_COMM_WORLD_RANK" "$2" -i "$0.fe3d.mat" --speed "$3" --fmax "$4"' \
-                "$tag" "$np" "$pep" "$spd" "$fmax" > "$tag.pep$np.txt"
+            ranks_timed "$tag.t.pep$np" -np "$np" -- "$pep" -i "$tag.fe3d.mat" --speed "$spd" --fmax "$fmax" > "$tag.pep$np.txt"
             phases=$(sed -nE 's/^# wall s: certificate ([0-9.]+), PEP setup \(P\(sigma\) LU\) ([0-9.]+), PEP solve ([0-9.]+),.*/\1, \2, \3/p' "$tag.pep$np.txt" | paste -sd';' | sed 's/;/; /g')
             solves=$(sed -nE 's/^# PEP: .*solves ([0-9]+).*/\1/p' "$tag.pep$np.txt" | paste -sd+ | bc)
             found=$(sed -nE 's/^# found ([0-9]+) roots in the band \(certificate ([0-9]+)\).*/\1 of \2/p' "$tag.pep$np.txt" | paste -sd',' | sed 's/,/, /g')
-            echo "| $rep | $spd | PEP ($found) | $np | $load | $(wall "$tag".t.pep$np.*) | $(per_rank cpu "$tag.t.pep$np" "$np") | $(per_rank mb "$tag.t.pep$np" "$np") | $phases | $solves |"
+            echo "| $rep | $spd | PEP ($found) | $np | $load | $(ranks_wall "$tag.t.pep$np") | $(per_rank time_cpu "$tag.t.pep$np" "$np") | $(per_rank time_mb "$tag.t.pep$np" "$np") | $phases | $solves |"
         done
         done
     done

@@ -20,20 +20,17 @@
 # seconds (user + system) are shown beside the wall times, which a loaded machine inflates.
 set -euo pipefail
 here=$(cd "$(dirname "$0")" && pwd)
+. "$here/lib_timing.sh"  # mpi_bench, ranks_timed, ranks_wall, per_rank, time_mb, time_cpu, built_in_fe3d, dof_of
 bin=${1:-$here/../build/bin}
 work=${2:-$(mktemp -d)}
 mkdir -p "$work"
 fmax=${FMAX:-5000}
-export OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 OMPI_MCA_rmaps_base_oversubscribe=1
 # OpenMPI's ranks poll while they wait; OMPI_MCA_mpi_yield_when_idle=1 makes them yield the
 # core instead (faster under heavy load, slower at low load: RESULTS-slepc.md). Passed through.
-for t in profile2mesh extrude3d assemble modes campbell matinfo eulerwheel-slepc; do
-    [ -x "$bin/$t" ] || { echo "slepc_scaling: $bin/$t missing (build with EW_SLEPC)" >&2; exit 1; }
-done
-[ -x /usr/bin/time ] || { echo "slepc_scaling: GNU time (/usr/bin/time) missing" >&2; exit 1; }
-echo "uptime before: $(uptime)"
-mb() { awk '{ printf "%.0f", $2 / 1024 }' "$1"; }
-cpu() { awk '{ printf "%.1f", $3 + $4 }' "$1"; }
+mpi_bench slepc_scaling "$bin"/{profile2mesh,extrude3d,assemble,modes,campbell,matinfo,eulerwheel-slepc}
+# cells FN PREFIX_SERIAL PREFIX: "serial / 1 rank / 2 ranks (r0, r1)" of FN over the time files
+# of a serial run and of PREFIX.1.* and PREFIX.2.* (the runs on 1 and 2 ranks).
+cells() { echo "$($1 "$2") / $($1 "$3.1.0") / $(per_rank "$1" "$3.2" 2)"; }
 # roots FILE: omega and error bound [Hz] of each root at a frequency, one line each (the
 # rigid roots at zero aside: which of the null space's motions is reported is round-off).
 roots() {
@@ -54,23 +51,22 @@ echo "| sectors | DOF | run | modes (Sturm) | load | wall: serial / SLEPc 1 rank
 echo "|---|---|---|---|---|---|---|---|---|"
 for n in ${SECTORS:-36 72}; do
     tag=$work/w$n
-    "$bin/profile2mesh" | "$bin/extrude3d" --sectors "$n" | "$bin/assemble" --model fe3d -o "$tag.fe3d.mat"
-    dof=$("$bin/matinfo" "$tag.fe3d.mat" | awk '$1 == "M" { split($3, s, "x"); print s[1] }')
+    built_in_fe3d "$tag.fe3d.mat" "$n"
+    dof=$(dof_of "$tag.fe3d.mat")
     sturm() { "$bin/matinfo" --dump --var sturm_count "$1" | tail -1 | tr -d ' '; }
     for rep in $(seq "$reps"); do
         load=$(cut -d' ' -f1 /proc/loadavg)
         /usr/bin/time -f "%e %M %U %S" -o "$tag.t.serial" "$bin/modes" --fmax "$fmax" -i "$tag.fe3d.mat" -o "$tag.serial.mat"
         for np in 1 2; do
             PETSC_OPTIONS="${PETSC_OPTIONS:-} $([ $np = 2 ] && echo "-log_view :$tag.log2.txt")" \
-            mpirun -np $np -x PETSC_OPTIONS sh -c '/usr/bin/time -f "%e %M %U %S" -o "$0.t.$1.$OMPI_COMM_WORLD_RANK" "$2/modes" --backend slepc --fmax "$3" -i "$0.fe3d.mat" -o "$0.slepc$1.mat"' \
-                "$tag" "$np" "$bin" "$fmax"
+            ranks_timed "$tag.t.$np" -np $np -x PETSC_OPTIONS -- "$bin/modes" --backend slepc --fmax "$fmax" -i "$tag.fe3d.mat" -o "$tag.slepc$np.mat"
         done
         s0=$(sturm "$tag.serial.mat") s1=$(sturm "$tag.slepc1.mat") s2=$(sturm "$tag.slepc2.mat")
         [ "$s0" = "$s1" ] && [ "$s0" = "$s2" ] || { echo "slepc_scaling: Sturm counts differ: $s0 $s1 $s2" >&2; exit 1; }
         ts=$(cut -d' ' -f1 "$tag.t.serial") t1=$(cut -d' ' -f1 "$tag.t.1.0")
-        t2=$(cat "$tag".t.2.* | awk '{ if ($1 > m) m = $1 } END { print m }')
+        t2=$(ranks_wall "$tag.t.2")
         ratio=$(awk -v a="$t2" -v b="$ts" 'BEGIN { printf "%.2f", a / b }')
-        echo "| $n | $dof | $rep | $s0 | $load | ${ts} / ${t1} / ${t2} s | $ratio | $(cpu "$tag.t.serial") / $(cpu "$tag.t.1.0") / $(cpu "$tag.t.2.0"), $(cpu "$tag.t.2.1") | $(mb "$tag.t.serial") / $(mb "$tag.t.1.0") / $(mb "$tag.t.2.0"), $(mb "$tag.t.2.1") |"
+        echo "| $n | $dof | $rep | $s0 | $load | ${ts} / ${t1} / ${t2} s | $ratio | $(cells time_cpu "$tag.t.serial" "$tag.t") | $(cells time_mb "$tag.t.serial" "$tag.t") |"
         rm -f "$tag.serial.mat" "$tag.slepc1.mat" "$tag.slepc2.mat"
     done
     rm -f "$tag.fe3d.mat"
@@ -93,17 +89,16 @@ echo "| sectors | DOF | roots | wall: serial / SLEPc 1 rank / 2 ranks | CPU s: s
 echo "|---|---|---|---|---|---|---|"
 for n in $CAMPBELL_SECTORS; do
     tag=$work/c$n
-    "$bin/profile2mesh" | "$bin/extrude3d" --sectors "$n" | "$bin/assemble" --model fe3d -o "$tag.fe3d.mat"
-    dof=$("$bin/matinfo" "$tag.fe3d.mat" | awk '$1 == "M" { split($3, s, "x"); print s[1] }')
+    built_in_fe3d "$tag.fe3d.mat" "$n"
+    dof=$(dof_of "$tag.fe3d.mat")
     /usr/bin/time -f "%e %M %U %S" -o "$tag.t.serial" "$bin/campbell" --speed 300 --fmax "$cfmax" -i "$tag.fe3d.mat" -o "$tag.serial.mat"
     for np in 1 2; do
-        mpirun -np $np sh -c '/usr/bin/time -f "%e %M %U %S" -o "$0.t.$1.$OMPI_COMM_WORLD_RANK" "$2/campbell" --backend slepc --speed 300 --fmax "$3" -i "$0.fe3d.mat" -o "$0.slepc$1.mat"' \
-            "$tag" "$np" "$bin" "$cfmax"
+        ranks_timed "$tag.t.$np" -np $np -- "$bin/campbell" --backend slepc --speed 300 --fmax "$cfmax" -i "$tag.fe3d.mat" -o "$tag.slepc$np.mat"
     done
     nr=$("$bin/matinfo" --dump --var root_omega "$tag.serial.mat" | tail -n +3 | wc -l)
     ts=$(cut -d' ' -f1 "$tag.t.serial") t1=$(cut -d' ' -f1 "$tag.t.1.0")
-    t2=$(cat "$tag".t.2.* | awk '{ if ($1 > m) m = $1 } END { print m }')
-    echo "| $n | $dof | $nr | ${ts} / ${t1} / ${t2} s | $(cpu "$tag.t.serial") / $(cpu "$tag.t.1.0") / $(cpu "$tag.t.2.0"), $(cpu "$tag.t.2.1") | $(mb "$tag.t.serial") / $(mb "$tag.t.1.0") / $(mb "$tag.t.2.0"), $(mb "$tag.t.2.1") | $(worst "$tag.serial.mat" "$tag.slepc1.mat"), $(worst "$tag.serial.mat" "$tag.slepc2.mat") |"
+    t2=$(ranks_wall "$tag.t.2")
+    echo "| $n | $dof | $nr | ${ts} / ${t1} / ${t2} s | $(cells time_cpu "$tag.t.serial" "$tag.t") | $(cells time_mb "$tag.t.serial" "$tag.t") | $(worst "$tag.serial.mat" "$tag.slepc1.mat"), $(worst "$tag.serial.mat" "$tag.slepc2.mat") |"
     rm -f "$tag".*.mat
 done
 fi
@@ -117,17 +112,15 @@ echo "| sectors | DOF | roots | groups | wall | CPU s (r0, r1) | peak MB (r0, r1
 echo "|---|---|---|---|---|---|---|---|"
 for n in $GROUPS_SECTORS; do
     tag=$work/g$n
-    "$bin/profile2mesh" | "$bin/extrude3d" --sectors "$n" | "$bin/assemble" --model fe3d -o "$tag.fe3d.mat"
-    dof=$("$bin/matinfo" "$tag.fe3d.mat" | awk '$1 == "M" { split($3, s, "x"); print s[1] }')
+    built_in_fe3d "$tag.fe3d.mat" "$n"
+    dof=$(dof_of "$tag.fe3d.mat")
     for g in 1 2; do
-        mpirun -np 2 sh -c '/usr/bin/time -f "%e %M %U %S" -o "$0.t.g$1.$OMPI_COMM_WORLD_RANK" "$2/campbell" --backend slepc --groups "$1" --speed "$4" --fmax "$3" -i "$0.fe3d.mat" -o "$0.g$1.mat"' \
-            "$tag" "$g" "$bin" "$cfmax" "$speeds"
+        ranks_timed "$tag.t.g$g" -np 2 -- "$bin/campbell" --backend slepc --groups "$g" --speed "$speeds" --fmax "$cfmax" -i "$tag.fe3d.mat" -o "$tag.g$g.mat"
     done
     nr=$("$bin/matinfo" --dump --var root_omega "$tag.g1.mat" | tail -n +3 | wc -l)
     for g in 1 2; do
-        t=$(cat "$tag".t.g$g.* | awk '{ if ($1 > m) m = $1 } END { print m }')
         d=$([ $g = 1 ] && echo - || worst "$tag.g1.mat" "$tag.g2.mat")
-        echo "| $n | $dof | $nr | $g | $t s | $(cpu "$tag.t.g$g.0"), $(cpu "$tag.t.g$g.1") | $(mb "$tag.t.g$g.0"), $(mb "$tag.t.g$g.1") | $d |"
+        echo "| $n | $dof | $nr | $g | $(ranks_wall "$tag.t.g$g") s | $(per_rank time_cpu "$tag.t.g$g" 2) | $(per_rank time_mb "$tag.t.g$g" 2) | $d |"
     done
     rm -f "$tag".*.mat
 done

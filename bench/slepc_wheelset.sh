@@ -10,17 +10,14 @@
 #   container on disk (5.7 KB per DOF). Prints `uptime` before and after: the machine is shared.
 set -euo pipefail
 here=$(cd "$(dirname "$0")" && pwd)
+. "$here/lib_timing.sh"  # mpi_bench, ranks_timed, ranks_wall, per_rank, time_mb, dof_of
 bin=${1:-$here/../build/bin}
 work=${2:-$(mktemp -d)}
 mkdir -p "$work"
 fmax=${FMAX:-5000}
 np=${NP:-2}
-export OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1 OMPI_MCA_rmaps_base_oversubscribe=1
-for t in profile2mesh extrude3d assemble modes matinfo eulerwheel-slepc; do
-    [ -x "$bin/$t" ] || { echo "slepc_wheelset: $bin/$t missing (build with EW_SLEPC)" >&2; exit 1; }
-done
-[ -x /usr/bin/time ] || { echo "slepc_wheelset: GNU time (/usr/bin/time) missing" >&2; exit 1; }
-echo "uptime before: $(uptime)"
+mpi_bench slepc_wheelset "$bin"/{profile2mesh,extrude3d,assemble,modes,matinfo,eulerwheel-slepc}
+whole_cpu() { awk '{ printf "%.0f", $3 + $4 }' "$1"; }
 echo
 echo "| sectors | DOF | modes (Sturm) | assemble: wall s, peak MB | modes $np ranks: wall s (max) | CPU s per rank | peak MB per rank | sum MB | KB per DOF |"
 echo "|---|---|---|---|---|---|---|---|---|"
@@ -29,19 +26,18 @@ for n in ${SECTORS:-48}; do
     "$bin/profile2mesh" --wheelset standard --order 2 --size 40 | "$bin/extrude3d" --sectors "$n" -o "$tag.mesh.mat"
     /usr/bin/time -f "%e %M" -o "$tag.t.assemble" "$bin/assemble" --model fe3d -i "$tag.mesh.mat" -o "$tag.fe3d.mat"
     rm -f "$tag.mesh.mat"
-    dof=$("$bin/matinfo" "$tag.fe3d.mat" | awk '$1 == "M" { split($3, s, "x"); print s[1] }')
-    mpirun -np "$np" sh -c '/usr/bin/time -f "%e %M %U %S" -o "$0.t.$OMPI_COMM_WORLD_RANK" "$1/modes" --backend slepc --fmax "$2" -i "$0.fe3d.mat" -o "$0.modes.mat"' \
-        "$tag" "$bin" "$fmax"
+    dof=$(dof_of "$tag.fe3d.mat")
+    ranks_timed "$tag.t" -np "$np" -- "$bin/modes" --backend slepc --fmax "$fmax" -i "$tag.fe3d.mat" -o "$tag.modes.mat"
     sturm=$("$bin/matinfo" --dump --var sturm_count "$tag.modes.mat" | tail -1 | tr -d ' ')
     found=$("$bin/matinfo" "$tag.modes.mat" | awk '$1 == "freq_hz" { split($3, s, "x"); print s[1] * s[2] }')
     [ "$sturm" = "$found" ] || { echo "slepc_wheelset: $found modes found, Sturm count $sturm" >&2; exit 1; }
     asm=$(awk '{ printf "%.1f s, %.0f MB", $1, $2 / 1024 }' "$tag.t.assemble")
-    wall=$(cat "$tag".t.[0-9]* | awk '{ if ($1 > m) m = $1 } END { printf "%.0f", m }')
-    cpu=$(for f in "$tag".t.[0-9]*; do awk '{ printf "%.0f ", $3 + $4 }' "$f"; done)
-    mem=$(for f in "$tag".t.[0-9]*; do awk '{ printf "%.0f ", $2 / 1024 }' "$f"; done)
+    wall=$(awk -v m="$(ranks_wall "$tag.t")" 'BEGIN { printf "%.0f", m }')
+    cpu=$(per_rank whole_cpu "$tag.t" "$np" " ")
+    mem=$(per_rank time_mb "$tag.t" "$np" " ")
     sum=$(cat "$tag".t.[0-9]* | awk '{ s += $2 } END { printf "%.0f", s / 1024 }')
     per=$(awk -v s="$sum" -v d="$dof" 'BEGIN { printf "%.1f", s * 1024 / d }')
-    echo "| $n | $dof | $sturm | $asm | $wall | ${cpu% } | ${mem% } | $sum | $per |"
+    echo "| $n | $dof | $sturm | $asm | $wall | $cpu | $mem | $sum | $per |"
     rm -f "$tag".*.mat
 done
 echo
