@@ -11,20 +11,15 @@
 # Prints a Markdown table on stdout (figures go to bench/RESULTS-frf.md with date, machine, load).
 set -uo pipefail
 here=$(cd "$(dirname "$0")" && pwd)
+. "$here/lib_timing.sh"  # timed, wall_s, cpu_s, rss_mb, load_at
 bin=${1:-$here/../install/bin}
 work=${2:-$(mktemp -d)}
 SECTORS=${SECTORS:-48} SPEED=${SPEED:-300} BAND=${BAND:-100:5000} PPD=${PPD:-10} SIDEBANDS=${SIDEBANDS:-3}
 size=()
 [ -n "${SIZE:-}" ] && size=(--size "$SIZE")
 mkdir -p "$work"
-timed() {  # NAME CMD...: wall s and peak RSS KiB of CMD in $work/NAME.time, the load before it
-    local name=$1
-    shift
-    cut -d' ' -f1 /proc/loadavg > "$work/$name.load"
-    /usr/bin/time -f '%e %M %U %S' -o "$work/$name.time" "$@" > "$work/$name.out" 2> "$work/$name.err" ||
-        { echo "FAILED $name: $(tail -n 1 "$work/$name.err")" >&2; exit 1; }
-}
-row() { echo "| $2 | $(tail -n 1 "$work/$1.time" | awk '{ printf "%s | %.1f | %.0f", $1, $3 + $4, $2 / 1024 }') | $(cat "$work/$1.load") |"; }
+time_format='%e %M %U %S'
+frf_row() { echo "| $2 | $(wall_s "$1") | $(cpu_s "$1") | $(rss_mb "$1") | $(load_at "$1") |"; }
 
 if [ ! -s "$work/wheel.fe3d.mat" ]; then
     "$bin/profile2mesh" "${size[@]}" -o "$work/wheel.mesh.mat" &&
@@ -33,8 +28,8 @@ if [ ! -s "$work/wheel.fe3d.mat" ]; then
 fi
 dofs=$("$bin/matinfo" "$work/wheel.fe3d.mat" | awk '$1 == "M" { split($3, d, "x"); print d[1] }')
 common=(-i "$work/wheel.fe3d.mat" --speed "$SPEED" --damping none --f "$BAND" --ppd "$PPD" --per-bandwidth 0 --tsv -v)
-timed eulerian "$bin/frf" "${common[@]}"
-timed hill "$bin/frf" "${common[@]}" --frame rotating --sidebands "$SIDEBANDS"
+timed eulerian "$bin/frf" "${common[@]}" || exit 1
+timed hill "$bin/frf" "${common[@]}" --frame rotating --sidebands "$SIDEBANDS" || exit 1
 n=$(($(wc -l < "$work/eulerian.out") - 1))
 d=$(python3 "$here/../tests/cli/frf_rotating_check.py" equal "$work/hill.out" "$work/eulerian.out")
 s=$(python3 "$here/../tests/cli/frf_rotating_check.py" sidebands "$work/hill.out" $(seq -"$SIDEBANDS" -1) $(seq 1 "$SIDEBANDS"))
@@ -42,8 +37,8 @@ echo "$dofs DOF ($SECTORS sectors${SIZE:+, --size $SIZE}), $SPEED km/h, $n frequ
 echo
 echo "| frf | wall s | CPU s (user + sys) | peak RSS MB | load before |"
 echo "|---|---|---|---|---|"
-row eulerian "Eulerian, direct sparse LU per frequency"
-row hill "--frame rotating (Hill, reduced), --sidebands $SIDEBANDS"
+frf_row eulerian "Eulerian, direct sparse LU per frequency"
+frf_row hill "--frame rotating (Hill, reduced), --sidebands $SIDEBANDS"
 echo
 echo "Hill's basis: $(grep -o '[0-9]*-vector Ritz basis' "$work/hill.err") ($(grep -o 'non-rotating modes below [0-9]* Hz' "$work/hill.err"))."
 echo "Direct terms, max |H_hill - H_euler| / max |H_euler| over the frequencies: $d; sidebands +-1..$SIDEBANDS: $s of the direct term."

@@ -6,13 +6,14 @@
 # $failed (set to 1 by a failed stage).
 
 # timed NAME CMD...: runs CMD with stdout to $work/NAME.out, stderr to $work/NAME.err and
-# '%e %M' (wall s, peak RSS KiB) to $work/NAME.time. Returns CMD's status.
+# '%e %M' (wall s, peak RSS KiB) to $work/NAME.time, or $time_format when the caller sets it
+# ('%e %M %U %S' adds the user and system s that cpu_s reads). Returns CMD's status.
 timed() {
     local name=$1
     shift
     # the load when the stage starts: the machine is shared, times mean little without it
     cut -d' ' -f1 /proc/loadavg > "$work/$name.load"
-    /usr/bin/time -f '%e %M' -o "$work/$name.time" "$@" > "$work/$name.out" 2> "$work/$name.err"
+    /usr/bin/time -f "${time_format:-%e %M}" -o "$work/$name.time" "$@" > "$work/$name.out" 2> "$work/$name.err"
     local rc=$?
     [ $rc = 0 ] || { echo "FAILED $name (exit $rc): $(tail -n 1 "$work/$name.err")" >&2; failed=1; }
     return $rc
@@ -21,6 +22,7 @@ timed() {
 # The last line of a .time file: /usr/bin/time puts 'Command exited with ...' before it.
 wall_s() { tail -n 1 "$work/$1.time" | cut -d' ' -f1; }
 rss_mb() { tail -n 1 "$work/$1.time" | awk '{ printf "%.0f", $2 / 1024 }'; }
+cpu_s() { tail -n 1 "$work/$1.time" | awk '{ printf "%.1f", $3 + $4 }'; }
 
 load_at() { cat "$work/$1.load" 2> /dev/null; }
 

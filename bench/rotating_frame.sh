@@ -12,20 +12,14 @@
 # Prints a Markdown table on stdout (figures go to bench/RESULTS-fe3d.md with date, machine, load).
 set -uo pipefail
 here=$(cd "$(dirname "$0")" && pwd)
+. "$here/lib_timing.sh"  # timed, wall_s, rss_mb, load_at
 bin=${1:-$here/../install/bin}
 work=${2:-$(mktemp -d)}
 SECTORS=${SECTORS:-132} SPEED=${SPEED:-300} FMAX=${FMAX:-5000}
 size=()
 [ -n "${SIZE:-}" ] && size=(--size "$SIZE")
 mkdir -p "$work"
-timed() {  # NAME CMD...: wall s and peak RSS KiB of CMD in $work/NAME.time, the load before it
-    local name=$1
-    shift
-    cut -d' ' -f1 /proc/loadavg > "$work/$name.load"
-    /usr/bin/time -f '%e %M' -o "$work/$name.time" "$@" > "$work/$name.out" 2> "$work/$name.err" ||
-        { echo "FAILED $name: $(tail -n 1 "$work/$name.err")" >&2; exit 1; }
-}
-row() { echo "| $2 | $(tail -n 1 "$work/$1.time" | awk '{ printf "%s | %.0f", $1, $2 / 1024 }') | $(cat "$work/$1.load") |"; }
+frame_row() { echo "| $2 | $(wall_s "$1") | $(rss_mb "$1") | $(load_at "$1") |"; }
 
 if [ ! -s "$work/wheel.fe3d.mat" ]; then
     "$bin/profile2mesh" "${size[@]}" -o "$work/wheel.mesh.mat" &&
@@ -34,15 +28,15 @@ if [ ! -s "$work/wheel.fe3d.mat" ]; then
 fi
 dofs=$("$bin/matinfo" "$work/wheel.fe3d.mat" | awk '$1 == "M" { split($3, d, "x"); print d[1] }')
 for frame in $([ "${FIRST:-fixed}" = rotating ] && echo rotating fixed || echo fixed rotating); do
-    timed $frame "$bin/campbell" -i "$work/wheel.fe3d.mat" --speed "$SPEED" --fmax "$FMAX" --tsv -v --frame $frame
+    timed $frame "$bin/campbell" -i "$work/wheel.fe3d.mat" --speed "$SPEED" --fmax "$FMAX" --tsv -v --frame $frame || exit 1
 done
 d=$(python3 "$here/../tests/cli/rotating_frame_check.py" shift "$work/fixed.out" "$work/rotating.out" "$FMAX")
 echo "$dofs DOF ($SECTORS sectors${SIZE:+, --size $SIZE}), $SPEED km/h, fmax $FMAX Hz, $(nproc) cores; $(date -u +%Y-%m-%d)"
 echo
 echo "| campbell --speed $SPEED --fmax $FMAX --tsv | wall s | peak RSS MB | load at start |"
 echo "|---|---|---|---|"
-row fixed "--frame fixed (Eulerian)"
-row rotating "--frame rotating"
+frame_row fixed "--frame fixed (Eulerian)"
+frame_row rotating "--frame rotating"
 echo
 echo "roots: $(($(grep -c '' "$work/fixed.out") - 1)) fixed, $(($(grep -c '' "$work/rotating.out") - 1)) rotating;" \
     "largest relative |rotating - (fixed - h Omega)| per root: $d"
