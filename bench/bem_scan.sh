@@ -6,17 +6,9 @@
 #   bench/bem_scan.sh [THREADS]        (tools from $BIN, default install/bin)
 set -euo pipefail
 cd "$(dirname "$0")/.."
+. bench/lib_timing.sh  # bench_program
 threads=${1:-2}
-exe=${BUILD:-build}/bench/bench_bem_scan
-bin=${BIN:-$PWD/install/bin}
-[[ -x $exe ]] || { echo "bem_scan.sh: $exe not built (cmake --build build --target bench_bem_scan)" >&2; exit 1; }
-exe=$(realpath "$exe")
-work=$(mktemp -d); trap 'rm -rf "$work"' EXIT
-cd "$work"
-echo "## A feature near 2.6 kHz ($(date -u +%Y-%m-%d), $(nproc) cores, load: $(uptime | sed 's/.*load average: //'))"
-echo
-"$bin/profile2mesh" -o w.mat
-"$bin/assemble" -i w.mat -o axi.mat
+bench_program bem_scan.sh bench_bem_scan "A feature near 2.6 kHz"
 for h in 0 1 2; do
     /usr/bin/time -f "%e s" "$exe" axi.mat "$h" 2300 3000 24 1500 4000 "$threads" > "scan$h.tsv" 2> "time$h.txt"
 done

@@ -103,3 +103,22 @@ built_in_fe3d() {
 }
 # dof_of FILE: the DOF count of a container's matrices (the rows of its M).
 dof_of() { "$bin/matinfo" "$1" | awk '$1 == "M" { split($3, s, "x"); print s[1] }'; }
+
+# ---- the scripts that drive a program of bench/ (bem_scan.sh, wheel_radiation.sh) ------------
+# bench_program SCRIPT TARGET TITLE, from the source root: $exe, the built TARGET ($BUILD,
+# default build) by its absolute path, else exit 1; $bin, the tools ($BIN, default
+# install/bin); a scratch directory, removed at exit, made the current one; the Markdown title
+# with the date, cores and load; the built-in wheel's mesh w.mat and Model 3 matrices axi.mat.
+bench_program() {
+    exe=${BUILD:-build}/bench/$2
+    bin=${BIN:-$PWD/install/bin}
+    [[ -x $exe ]] || { echo "$1: $exe not built (cmake --build build --target $2)" >&2; exit 1; }
+    exe=$(realpath "$exe")
+    work=$(mktemp -d)
+    trap 'rm -rf "$work"' EXIT
+    cd "$work"
+    echo "## $3 ($(date -u +%Y-%m-%d), $(nproc) cores, load: $(uptime | sed 's/.*load average: //'))"
+    echo
+    "$bin/profile2mesh" -o w.mat
+    "$bin/assemble" -i w.mat -o axi.mat
+}

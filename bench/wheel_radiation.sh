@@ -9,18 +9,9 @@
 #   bench/wheel_radiation.sh [THREADS]        (tools from $BIN, default install/bin)
 set -euo pipefail
 cd "$(dirname "$0")/.."
-root=$PWD
+. bench/lib_timing.sh  # bench_program
 threads=${1:-2}
-exe=${BUILD:-build}/bench/bench_wheel_radiation
-bin=${BIN:-$root/install/bin}
-[[ -x $exe ]] || { echo "wheel_radiation.sh: $exe not built (cmake --build build --target bench_wheel_radiation)" >&2; exit 1; }
-exe=$(realpath "$exe")
-work=$(mktemp -d); trap 'rm -rf "$work"' EXIT
-cd "$work"
-echo "## Efficiency laws against the BEM ($(date -u +%Y-%m-%d), $(nproc) cores, load: $(uptime | sed 's/.*load average: //'))"
-echo
-"$bin/profile2mesh" -o w.mat
-"$bin/assemble" -i w.mat -o axi.mat
+bench_program wheel_radiation.sh bench_wheel_radiation "Efficiency laws against the BEM"
 /usr/bin/time -f "%e s wall, %M kB max RSS" "$exe" axi.mat "$threads" 2 20 > modes.tsv 2> time2.txt
 "$exe" axi.mat "$threads" 4 20 > modes4.tsv
 head -1 modes.tsv
