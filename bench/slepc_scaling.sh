@@ -37,6 +37,7 @@ roots() {
     paste <("$bin/matinfo" --dump --var root_omega "$1" | tail -n +3) <("$bin/matinfo" --dump --var root_error_hz "$1" | tail -n +3) |
         awk '$1 != 0'
 }
+root_count() { "$bin/matinfo" --dump --var root_omega "$1" | tail -n +3 | wc -l; }
 worst() {
     paste <(roots "$1") <(roots "$2") | awk '{ w = $1 < 0 ? -$1 : $1; if (w == 0) next; e = 6.283185307179586 * ($2 > $4 ? $2 : $4)
         if (e > 1e-8 * w) next; d = ($1 - $3) / w; if (d < 0) d = -d; if (d > m) m = d } END { printf "%.1e", m }'
@@ -95,7 +96,7 @@ for n in $CAMPBELL_SECTORS; do
     for np in 1 2; do
         ranks_timed "$tag.t.$np" -np $np -- "$bin/campbell" --backend slepc --speed 300 --fmax "$cfmax" -i "$tag.fe3d.mat" -o "$tag.slepc$np.mat"
     done
-    nr=$("$bin/matinfo" --dump --var root_omega "$tag.serial.mat" | tail -n +3 | wc -l)
+    nr=$(root_count "$tag.serial.mat")
     ts=$(cut -d' ' -f1 "$tag.t.serial") t1=$(cut -d' ' -f1 "$tag.t.1.0")
     t2=$(ranks_wall "$tag.t.2")
     echo "| $n | $dof | $nr | ${ts} / ${t1} / ${t2} s | $(cells time_cpu "$tag.t.serial" "$tag.t") | $(cells time_mb "$tag.t.serial" "$tag.t") | $(worst "$tag.serial.mat" "$tag.slepc1.mat"), $(worst "$tag.serial.mat" "$tag.slepc2.mat") |"
@@ -117,7 +118,7 @@ for n in $GROUPS_SECTORS; do
     for g in 1 2; do
         ranks_timed "$tag.t.g$g" -np 2 -- "$bin/campbell" --backend slepc --groups "$g" --speed "$speeds" --fmax "$cfmax" -i "$tag.fe3d.mat" -o "$tag.g$g.mat"
     done
-    nr=$("$bin/matinfo" --dump --var root_omega "$tag.g1.mat" | tail -n +3 | wc -l)
+    nr=$(root_count "$tag.g1.mat")
     for g in 1 2; do
         d=$([ $g = 1 ] && echo - || worst "$tag.g1.mat" "$tag.g2.mat")
         echo "| $n | $dof | $nr | $g | $(ranks_wall "$tag.t.g$g") s | $(per_rank time_cpu "$tag.t.g$g" 2) | $(per_rank time_mb "$tag.t.g$g" 2) | $d |"
