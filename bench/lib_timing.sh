@@ -122,3 +122,15 @@ bench_program() {
     "$bin/profile2mesh" -o w.mat
     "$bin/assemble" -i w.mat -o axi.mat
 }
+
+# ---- the scripts that time one tool on PATH (track.sh, track_campbell.sh) ----------------------
+# tool_bench SCRIPT TOOL [BIN]: the C locale; $bin, the tools (BIN, default <repo>/install/bin)
+# put first on PATH, TOOL among them, else exit 2; $work, a scratch directory removed at exit.
+tool_bench() {
+    export LANG=C LC_ALL=C
+    bin=${3:-$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)/install/bin}
+    export PATH="$bin:$PATH"
+    command -v "$2" > /dev/null || { echo "$1: no $2 in $bin" >&2; exit 2; }
+    work=$(mktemp -d)
+    trap 'rm -rf "$work"' EXIT
+}

@@ -7,12 +7,8 @@
 #   bench/track.sh [BIN]   BIN: the tools (default <repo>/install/bin)
 # Prints a Markdown table on stdout.
 set -uo pipefail
-export LANG=C LC_ALL=C
-bin=${1:-$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)/install/bin}
-export PATH="$bin:$PATH"
-command -v track > /dev/null || { echo "track.sh: no track in $bin" >&2; exit 2; }
-work=$(mktemp -d)
-trap 'rm -rf "$work"' EXIT
+. "$(dirname "${BASH_SOURCE[0]}")/lib_timing.sh"  # tool_bench
+tool_bench track.sh track "${1:-}"
 
 echo "| support | beam | run | wall [s] | computation [s] | max RSS [MB] |"
 echo "|---|---|---|---|---|---|"

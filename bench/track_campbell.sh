@@ -8,12 +8,8 @@
 #   bench/track_campbell.sh [BIN]   BIN: the tools (default <repo>/install/bin); RUNS=3 runs of each
 # Prints a Markdown table on stdout.
 set -uo pipefail
-export LANG=C LC_ALL=C
-bin=${1:-$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)/install/bin}
-export PATH="$bin:$PATH"
-command -v campbell > /dev/null || { echo "track_campbell.sh: no campbell in $bin" >&2; exit 2; }
-work=$(mktemp -d)
-trap 'rm -rf "$work"' EXIT
+. "$(dirname "${BASH_SOURCE[0]}")/lib_timing.sh"  # tool_bench
+tool_bench track_campbell.sh campbell "${1:-}"
 profile2mesh | assemble -o "$work/w.axi.mat" || exit 1
 
 echo "| wheel | output | threads | run | wall [s] | CPU [s] | sweep [s] | roots | certified points | max RSS [MB] |"

@@ -11,6 +11,18 @@
 namespace ew::fe {
 namespace {
 
+// P_n(x) by the three-term recurrence, and P_{n-1}(x) in *prev (the pair gives P_n').
+double legendre(int n, double x, double* prev) {
+    double p0 = 1.0, p1 = x;
+    for (int k = 2; k <= n; ++k) {
+        const double p2 = ((2.0 * k - 1.0) * x * p1 - (k - 1.0) * p0) / k;
+        p0 = p1;
+        p1 = p2;
+    }
+    *prev = p0;
+    return p1;
+}
+
 Rule1D compute_rule(int n) {
     Rule1D r;
     r.x.resize(n);
@@ -20,24 +32,16 @@ Rule1D compute_rule(int n) {
         double x = std::cos(std::numbers::pi * (i + 0.75) / (n + 0.5));
         double dp = 1.0;
         for (int it = 0; it < 100; ++it) {
-            double p0 = 1.0, p1 = x;
-            for (int k = 2; k <= n; ++k) {
-                const double p2 = ((2.0 * k - 1.0) * x * p1 - (k - 1.0) * p0) / k;
-                p0 = p1;
-                p1 = p2;
-            }
+            double p0;
+            const double p1 = legendre(n, x, &p0);
             dp = n * (x * p1 - p0) / (x * x - 1.0);
             const double dx = p1 / dp;
             x -= dx;
             if (std::abs(dx) < 1e-16) break;
         }
         // Recompute the derivative at the converged root for the weight.
-        double p0 = 1.0, p1 = x;
-        for (int k = 2; k <= n; ++k) {
-            const double p2 = ((2.0 * k - 1.0) * x * p1 - (k - 1.0) * p0) / k;
-            p0 = p1;
-            p1 = p2;
-        }
+        double p0;
+        const double p1 = legendre(n, x, &p0);
         dp = n * (x * p1 - p0) / (x * x - 1.0);
         const double w = 2.0 / ((1.0 - x * x) * dp * dp);
         // Symmetric pair; the middle root of odd n is exactly 0.

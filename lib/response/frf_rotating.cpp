@@ -407,19 +407,13 @@ std::string frf_rotating_tsv(const HillFrf& h) {
     }
     std::ostringstream o;
     o << "freq_hz\tsideband\tresponse_hz";
-    for (const char* t : kTermNames) o << '\t' << t << "_mag\t" << t << "_phase_deg\t" << t << "_re\t" << t << "_im";
+    put_term_header(o);
     o << '\n';
     for (Eigen::Index k = 0; k < r.freq_hz.size(); ++k)
         for (size_t j = 0; j < Q.size(); ++j) {
             o << io::text::fmt("%.10g", r.freq_hz(k)) << '\t' << p[j] << '\t'
               << io::text::fmt("%.10g", r.freq_hz(k) + units::rad_to_hz(p[j] * r.Omega));
-            for (int t = 0; t < 9; ++t) {
-                const Cplx v = Q[j](k, t);
-                double ph = std::arg(v) * 180.0 / M_PI;
-                if (ph <= -180.0) ph += 360.0;
-                o << '\t' << io::text::fmt("%.9e", std::abs(v)) << '\t' << io::text::fmt("%.6f", ph) << '\t'
-                  << io::text::fmt("%.9e", v.real()) << '\t' << io::text::fmt("%.9e", v.imag());
-            }
+            put_term_cells(o, Q[j], k);
             o << '\n';
         }
     return o.str();

@@ -45,21 +45,29 @@ Eigen::MatrixXcd quantity_values(const FrfResult& r) {
     return Q;
 }
 
+void put_term_header(std::ostream& o) {
+    for (const char* t : kTermNames) o << '\t' << t << "_mag\t" << t << "_phase_deg\t" << t << "_re\t" << t << "_im";
+}
+
+void put_term_cells(std::ostream& o, const Eigen::MatrixXcd& Q, Eigen::Index k) {
+    for (int j = 0; j < 9; ++j) {
+        const std::complex<double> v = Q(k, j);
+        double ph = std::arg(v) * 180.0 / M_PI;
+        if (ph <= -180.0) ph += 360.0;
+        o << '\t' << io::text::fmt("%.9e", std::abs(v)) << '\t' << io::text::fmt("%.6f", ph) << '\t'
+          << io::text::fmt("%.9e", v.real()) << '\t' << io::text::fmt("%.9e", v.imag());
+    }
+}
+
 std::string frf_tsv(const FrfResult& r) {
     const Eigen::MatrixXcd Q = quantity_values(r);
     std::ostringstream o;
     o << "freq_hz";
-    for (const char* t : kTermNames) o << '\t' << t << "_mag\t" << t << "_phase_deg\t" << t << "_re\t" << t << "_im";
+    put_term_header(o);
     o << '\n';
     for (Eigen::Index k = 0; k < Q.rows(); ++k) {
         o << io::text::fmt("%.10g", r.freq_hz(k));
-        for (int j = 0; j < 9; ++j) {
-            const std::complex<double> v = Q(k, j);
-            double ph = std::arg(v) * 180.0 / M_PI;
-            if (ph <= -180.0) ph += 360.0;
-            o << '\t' << io::text::fmt("%.9e", std::abs(v)) << '\t' << io::text::fmt("%.6f", ph) << '\t'
-              << io::text::fmt("%.9e", v.real()) << '\t' << io::text::fmt("%.9e", v.imag());
-        }
+        put_term_cells(o, Q, k);
         o << '\n';
     }
     return o.str();

@@ -13,6 +13,7 @@
 #include "response/frequency_grid.hpp"
 
 #include <Eigen/Dense>
+#include <iosfwd>
 #include <string>
 #include <vector>
 
@@ -46,6 +47,10 @@ Eigen::MatrixXcd quantity_values(const FrfResult& r);
 // Header line then one row per frequency: freq_hz and, per term, <term>_mag <term>_phase_deg
 // <term>_re <term>_im (phase in (-180, 180]).
 std::string frf_tsv(const FrfResult& r);
+// The table's term columns, and the cells of row k of the N x 9 values Q, each after a tab:
+// frf_tsv's, and those of the tables that add columns before them (frf --frame rotating).
+void put_term_header(std::ostream& o);
+void put_term_cells(std::ostream& o, const Eigen::MatrixXcd& Q, Eigen::Index k);
 
 // Container kind "frf": freq_hz (N x 1), H_re, H_im (N x 9, the quantity), terms, quantity,
 // units, model, method, damping, speed_kmh, Omega, point_zrt / force_point_zrt (asked for),
