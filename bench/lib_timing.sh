@@ -3,7 +3,10 @@
 # one process through files (in a pipe the peak RSS of one stage could not be told from
 # another's) with its wall time, peak RSS and the machine's load when it starts; `row` and
 # `table_head` make the Markdown tables. The caller sets $work (the files' directory) and
-# $failed (set to 1 by a failed stage).
+# $failed (set to 1 by a failed stage). Below them, what several scripts started alike: the
+# MPI benches' checks and per-rank times (mpi_bench, ranks_timed), and the start of the
+# scripts that drive one bench program (bench_program) or time one tool (tool_bench), which
+# set $work themselves.
 
 # timed NAME CMD...: runs CMD with stdout to $work/NAME.out, stderr to $work/NAME.err and
 # '%e %M' (wall s, peak RSS KiB) to $work/NAME.time, or $time_format when the caller sets it
