@@ -79,7 +79,7 @@ mpi_bench() {
 ranks_timed() {
     local prefix=$1 opts=()
     shift
-    while [ "$1" != -- ]; do
+    while [ $# -gt 0 ] && [ "$1" != -- ]; do
         opts+=("$1")
         shift
     done
