@@ -8,6 +8,7 @@ set(EW_QUICK_TESTS
   test_profile test_s1002 test_section_mesher test_perturbation test_axis_regularity test_mesh_exports_wedges
   cli.profile2mesh cli.matinfo_matdiff cli.help_examples cli.bad_input_options
   test_noise test_bem_axi test_rotating_asymmetry test_large_modes)
+list(APPEND EW_QUICK_TESTS cli.memory_tree)  # --max-memory over the process tree (modes and its Sturm count)
 
 # Unit and verification tests: one GoogleTest executable per file in tests/unit/.
 file(GLOB EW_UNIT_TESTS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/unit/*.cpp)

@@ -43,6 +43,11 @@ void put_fe3d_matrices(io::MatFile& file, Fe3dMatrices&& m) { put(file, m, true)
 
 Fe3dMatrices get_fe3d_matrices(const io::MatFile& file) {
     Fe3dMatrices m;
+    read_fe3d_matrices(file, m);
+    return m;
+}
+
+void read_fe3d_matrices(const io::MatFile& file, Fe3dMatrices& m) {
     m.mesh = mesh::get_solid_mesh(file, "mesh_");
     try {
         m.stiffening = parse_stiffening(file.text("stiffening"));
@@ -62,7 +67,6 @@ Fe3dMatrices get_fe3d_matrices(const io::MatFile& file) {
     m.Ks = io::square_matrix(file, "Ks", n);
     m.c = io::column_vector(file, "c", n);
     m.u1 = io::column_vector(file, "u1", n);
-    return m;
 }
 
 void check_asymmetry(const std::string& asymmetry, const mesh::SolidMesh& mesh, const std::string& where) {

@@ -46,6 +46,9 @@ void put_fe3d_matrices(io::MatFile& file, const Fe3dMatrices& m);
 // keeps one copy of the matrices in memory instead of two).
 void put_fe3d_matrices(io::MatFile& file, Fe3dMatrices&& m);
 Fe3dMatrices get_fe3d_matrices(const io::MatFile& file);  // checks sizes and values: DataError
+// The same into `m`: Eigen 3.4's sparse matrices have no move constructor, so a returned
+// Fe3dMatrices moved into another object (a models::Matrices) copies all seven matrices.
+void read_fe3d_matrices(const io::MatFile& file, Fe3dMatrices& m);
 
 // UsageError unless the matrices may be solved in `frame` ("fixed": the Eulerian model;
 // "rotating"): a perturbed wheel's asymmetry turns with it (the rotating frame) or stands

@@ -14,12 +14,15 @@ Model model_of(const io::MatFile& file, const std::vector<Model>& accepted, cons
 }
 
 Matrices read_matrices(const io::MatFile& file, Model m) {
+    // One object returned on every path (named: no copy), the 3-D matrices read into it in
+    // place (models/matrices_fe3d.hpp: moving them would copy them).
+    Matrices r;
     switch (m) {
-        case Model::Axi: return get_axi_matrices(file);
-        case Model::Fe3d: return get_fe3d_matrices(file);
-        case Model::Modal: return get_modal_matrices(file);
+        case Model::Axi: r = get_axi_matrices(file); break;
+        case Model::Fe3d: read_fe3d_matrices(file, r.emplace<Fe3dMatrices>()); break;
+        case Model::Modal: r = get_modal_matrices(file); break;
     }
-    return get_axi_matrices(file);
+    return r;
 }
 
 double rolling_radius(const Matrices& m) {

@@ -22,6 +22,8 @@ struct SparseCholesky::Impl {
             if (L->is_super) return 8.0 * static_cast<double>(L->xsize) + 4.0 * static_cast<double>(L->ssize);
             return 12.0 * const_cast<SupernodalLLT*>(this)->cholmod().lnz;
         }
+        // The largest update matrix of the supernodal numeric factorisation [doubles].
+        double max_update() const { return m_cholmodFactor && m_cholmodFactor->is_super ? m_cholmodFactor->maxcsize : 0; }
         // x <- the solution of system `sys` (CHOLMOD_L, CHOLMOD_Lt, CHOLMOD_P, CHOLMOD_Pt) in
         // place; the workspace is kept between calls (one solve per Lanczos step).
         void solve_system(int sys, Eigen::Ref<Eigen::MatrixXd> x) {
@@ -50,7 +52,7 @@ struct SparseCholesky::Impl {
     };
     SupernodalLLT llt;
     Eigen::Index n = -1, nnz = -1;
-    double factor_bytes = 0;
+    double factor_bytes = 0, work_bytes = 0;
     // The factor lives as long as this object: every later check of the run counts it.
     MemoryBudget::Hold factor_held;
 };
@@ -70,6 +72,11 @@ void SparseCholesky::analyze_locked(const io::SparseReal& A) {
         impl_->n = A.rows();
         impl_->nnz = A.nonZeros();
         impl_->factor_bytes = impl_->llt.factor_bytes();
+        double lower = 0;
+        for (Eigen::Index k = 0; k < A.outerSize(); ++k)
+            for (io::SparseReal::InnerIterator it(A, k); it; ++it)
+                if (it.row() >= it.col()) ++lower;
+        impl_->work_bytes = 12.0 * lower + 8.0 * impl_->llt.max_update() + 24.0 * static_cast<double>(A.rows());
         impl_->factor_held.release();
         const std::string what = "CHOLMOD factor of a " + std::to_string(A.rows()) + "-DOF matrix";
         process_memory_budget().require(impl_->factor_bytes, what,
@@ -81,6 +88,8 @@ void SparseCholesky::analyze_locked(const io::SparseReal& A) {
 void SparseCholesky::factorize(const io::SparseReal& A) {
     std::lock_guard<std::mutex> lock(blas_mutex());
     analyze_locked(A);
+    const MemoryBudget::Hold work = process_memory_budget().hold(impl_->work_bytes, "CHOLMOD's work space");
+    process_memory_budget().require({}, "use a coarser mesh (--size, --sectors) or a machine with more memory");
     impl_->llt.factorize(A);
     if (impl_->llt.info() != Eigen::Success)
         throw NumericalError("sparse Cholesky failed: the matrix is not positive definite");
@@ -112,5 +121,7 @@ void SparseCholesky::upper_solve(Eigen::Ref<Eigen::MatrixXd> x) const {
 Eigen::Index SparseCholesky::rows() const { return impl_->n; }
 
 double SparseCholesky::factor_bytes() const { return impl_->factor_bytes; }
+
+double SparseCholesky::work_bytes() const { return impl_->work_bytes; }
 
 }  // namespace ew::solve

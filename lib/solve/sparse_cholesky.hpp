@@ -37,6 +37,11 @@ public:
     // Size of the factor [bytes], from the symbolic analysis. factorize() checks it against
     // the process's memory budget (core/memory_budget.hpp) before the numeric factorisation.
     double factor_bytes() const;
+    // What the numeric factorisation allocates besides the factor, for its duration [bytes]:
+    // CHOLMOD's permuted copy of A's lower triangle (12 B an entry) and its supernodal work
+    // space (the largest update matrix, L->maxcsize doubles, and a few integers a row).
+    // factorize() checks and holds it; known after analyze().
+    double work_bytes() const;
 
 private:
     void analyze_locked(const io::SparseReal& A);

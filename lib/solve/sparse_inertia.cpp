@@ -108,6 +108,12 @@ SparseInertia::SparseInertia() : impl_(std::make_unique<Impl>()) {}
 SparseInertia::~SparseInertia() = default;
 
 int SparseInertia::negatives(const io::SparseReal& A) {
+    if (A.rows() == 0) return 0;
+    analyze(A);
+    return negatives_of_analysed();
+}
+
+double SparseInertia::analyze(const io::SparseReal& A) {
     if (A.rows() != A.cols()) throw NumericalError("inertia of a non-square matrix");
     if (A.rows() == 0) return 0;
     bool changed = impl_->load(A);
@@ -115,17 +121,32 @@ int SparseInertia::negatives(const io::SparseReal& A) {
     if (changed) {
         // Analysis first: its memory estimate decides whether the factorisation can run.
         impl_->factor_held.release();
+        impl_->analysed = false;
         impl_->run(1);
         const std::string what = "MUMPS LDL^T of a " + std::to_string(A.rows()) + "-DOF matrix";
         process_memory_budget().require(1e6 * infog(impl_->id, 17), what,
                                         "use a coarser mesh (--size, --sectors) or a machine with more memory");
         impl_->factor_held = process_memory_budget().hold(1e6 * infog(impl_->id, 17), what);
+        impl_->analysed = true;
     }
+    return 1e6 * infog(impl_->id, 17);
+}
+
+int SparseInertia::negatives_of_analysed() {
+    if (!impl_->analysed) throw NumericalError("the Sturm count's matrix was not analysed");
+    std::lock_guard<std::mutex> lock(blas_mutex());
     impl_->run(2);
-    impl_->analysed = true;
     if (infog(impl_->id, 28) > 0)
         throw NumericalError("zero pivot in the Sturm count: the shift is an eigenvalue to working precision");
     return infog(impl_->id, 12);
+}
+
+double SparseInertia::input_bytes(const io::SparseReal& A) {
+    double lower = 0;
+    for (int k = 0; k < A.outerSize(); ++k)
+        for (io::SparseReal::InnerIterator it(A, k); it; ++it)
+            if (it.row() >= it.col()) ++lower;
+    return 16.0 * lower;
 }
 
 double SparseInertia::factor_bytes() const { return 1e6 * infog(impl_->id, 17); }

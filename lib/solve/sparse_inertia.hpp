@@ -27,8 +27,19 @@ public:
     // would not say on which side it lies) or if the factorisation fails.
     int negatives(const io::SparseReal& A);
 
+    // negatives() in two steps, for a count whose memory another process must check first
+    // (solve/inertia_process.hpp): analyze() loads A's lower triangle and analyses its
+    // pattern (if new), checks and holds MUMPS' estimate of the factorisation's memory and
+    // returns it [bytes]; negatives_of_analysed() factorises what analyze() loaded.
+    double analyze(const io::SparseReal& A);
+    int negatives_of_analysed();
+
     // Memory the last factorisation needed [bytes] (MUMPS' own estimate after analysis).
     double factor_bytes() const;
+
+    // What a count of A holds beside MUMPS' own memory: A's lower triangle as MUMPS reads it
+    // (two 4-byte indices and a value an entry) [bytes].
+    static double input_bytes(const io::SparseReal& A);
 
 private:
     struct Impl;

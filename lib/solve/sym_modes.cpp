@@ -5,6 +5,7 @@
 #include "solve/block_lanczos.hpp"
 #include "solve/canonical_basis.hpp"
 #include "solve/inertia_process.hpp"
+#include "solve/memory_estimates.hpp"
 #include "solve/sparse_cholesky.hpp"
 #include "solve/sparse_inertia.hpp"
 #include "solve/sturm.hpp"
@@ -65,12 +66,19 @@ private:
     Eigen::SimplicialLLT<io::SparseReal, Eigen::Lower, Eigen::AMDOrdering<int>> llt_;
 };
 
+// The Sturm count's matrix and MUMPS' copy of it [bytes] (K - lambda M has K's pattern:
+// assemble's M shares it).
+double count_input_bytes(const io::SparseReal& K) { return sparse_bytes(K) + SparseInertia::input_bytes(K); }
+
 int negatives_below(const io::SparseReal& K, const io::SparseReal& M, double lambda_max, bool large) {
-    io::SparseReal Kmax = K - lambda_max * M;
     if (large) {
+        const MemoryBudget::Hold input = process_memory_budget().hold(count_input_bytes(K), "K - lambda M and its MUMPS copy");
+        process_memory_budget().require({}, "use a coarser mesh (--size, --sectors)");
+        io::SparseReal Kmax = K - lambda_max * M;
         SparseInertia inertia;
         return inertia.negatives(Kmax);
     }
+    io::SparseReal Kmax = K - lambda_max * M;
     InertiaCounter inertia;
     return inertia.negatives(Kmax);
 }
@@ -196,15 +204,32 @@ SymModes lowest_modes_large(const io::SparseReal& K, const io::SparseReal& M, do
     auto t0 = Clock::now();
     SparseCholesky factor;
     std::optional<InertiaProcess> beside;
+    // What the count's process holds (the process tree's memory is checked, not this
+    // process's alone): its matrix and MUMPS' copy while it analyses, then that copy and
+    // MUMPS' estimate of its factorisation, until the count is collected.
+    MemoryBudget::Hold counting;
     int want = known;
     {
         MemoryBudget::Hold shifted = process_memory_budget().hold(12.0 * static_cast<double>(K.nonZeros()), "K - sigma M");
+        const bool fork = want < 0 && run == CountRun::Beside;
+        if (fork)
+            counting = process_memory_budget().hold(count_input_bytes(K), "K - lambda M in the Sturm count's process");
         process_memory_budget().require({}, "use a coarser mesh (--size, --sectors)");
-        const io::SparseReal A = K - sigma * M;
-        factor.analyze(A);  // the factor's memory is checked and held before the count starts
-        if (want < 0 && run == CountRun::Beside) {
+        // The count's analysis runs beside this one; neither factorises before the two
+        // estimates are checked together.
+        if (fork) {
             out.times.beside = true;
             beside.emplace(K, M, lambda_max);
+        }
+        const io::SparseReal A = K - sigma * M;
+        factor.analyze(A);  // the factor's memory is checked and held before the count starts
+        if (fork) {
+            const double child = beside->factorisation_bytes();
+            counting.release();  // its matrix is freed once MUMPS has its copy
+            counting = process_memory_budget().hold(child, "MUMPS LDL^T in the Sturm count's process");
+            process_memory_budget().require({{"CHOLMOD's work space", factor.work_bytes()}},
+                                            "use a coarser mesh (--size, --sectors) or a machine with more memory");
+            beside->proceed();
         } else if (want < 0) {
             // Inline: the count before the numeric factorisation (never two factorisations
             // side by side in one process: the BLAS is serial and not thread-safe).
@@ -224,6 +249,7 @@ SymModes lowest_modes_large(const io::SparseReal& K, const io::SparseReal& M, do
     if (beside) {
         const auto tw = Clock::now();
         want = beside->wait();
+        counting.release();
         out.times.wait = since(tw);
         out.times.count = beside->seconds();
     }
