@@ -227,7 +227,11 @@ SymModes lowest_modes_large(const io::SparseReal& K, const io::SparseReal& M, do
             const double child = beside->factorisation_bytes();
             counting.release();  // its matrix is freed once MUMPS has its copy
             counting = process_memory_budget().hold(child, "MUMPS LDL^T in the Sturm count's process");
-            process_memory_budget().require({{"CHOLMOD's work space", factor.work_bytes()}},
+            // The margin: the two processes' own memory (code, stacks, allocator: 14 MB
+            // measured beside the parts at 21,060 DOF) and 10 % of the two factorisations,
+            // whose sizes are estimates (docs/memory-limits.md, "The process tree").
+            const double margin = 16e6 + 0.1 * (child + factor.factor_bytes() + factor.work_bytes());
+            process_memory_budget().require({{"CHOLMOD's work space", factor.work_bytes()}, {"margin", margin}},
                                             "use a coarser mesh (--size, --sectors) or a machine with more memory");
             beside->proceed();
         } else if (want < 0) {
