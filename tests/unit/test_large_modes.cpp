@@ -2,11 +2,13 @@
 // halves of the supernodal solve against the whole, the Sturm count made in a child process
 // against the one made in the caller, and lowest_modes with the count beside against inline.
 #include "core/errors.hpp"
+#include "core/memory_budget.hpp"
 #include "mesh/extrude.hpp"
 #include "mesh/structured.hpp"
 #include "models/assembly_fe3d.hpp"
 #include "solve/block_lanczos.hpp"
 #include "solve/inertia_process.hpp"
+#include "solve/memory_estimates.hpp"
 #include "solve/sparse_cholesky.hpp"
 #include "solve/sparse_inertia.hpp"
 #include "solve/sym_modes.hpp"
@@ -152,6 +154,56 @@ TEST(InertiaProcess, CountsAsInTheCallerAndPassesItsErrorBack) {
     }
     // Left without wait() (an exception unwinding): the destructor ends the child.
     { solve::InertiaProcess abandoned(m.K, m.M, lam); }
+}
+
+// The two steps of the exchange: the child's estimate is MUMPS' own after the same analysis
+// in this process plus its copy of the matrix, and the count that follows is the same; a
+// child never let go ends when its object does (a refused run).
+TEST(InertiaProcess, SendsItsEstimateBeforeFactorising) {
+    models::Fe3dMatrices m = small_wheel(12);
+    const double lam = std::pow(2 * 3.141592653589793 * 3000, 2);
+    const io::SparseReal A = m.K - lam * m.M;
+    solve::SparseInertia here;
+    const double mumps = here.analyze(A);
+    const int count = here.negatives_of_analysed();
+    solve::InertiaProcess child(m.K, m.M, lam);
+    const double bytes = child.factorisation_bytes();
+    EXPECT_GT(mumps, 0.0);
+    EXPECT_DOUBLE_EQ(bytes, mumps + solve::SparseInertia::input_bytes(A));
+    child.proceed();
+    EXPECT_EQ(child.wait(), count);
+    { solve::InertiaProcess refused(m.K, m.M, lam); EXPECT_GT(refused.factorisation_bytes(), 0.0); }
+}
+
+// The limit is on the two processes together: one the parent's parts fit in but not with
+// the child's MUMPS estimate is refused (UsageError naming it) before either factorises
+// (the refused run's tree staying under the limit: tests/cli/memory_tree.sh).
+TEST(LowestModes, CountBesideIsCheckedWithTheParent) {
+    models::Fe3dMatrices m = small_wheel(16);
+    const double lmax = std::pow(2 * 3.141592653589793 * 4000, 2);
+    MemoryBudget& b = process_memory_budget();
+    const double old_limit = b.limit();
+    const std::string old_origin = b.origin();
+    // The parent's parts alone (K - sigma M, the CHOLMOD factor and its work space) and the
+    // child's matrix fit; MUMPS' estimate (and the margin) do not.
+    double parent = 12.0 * static_cast<double>(m.K.nonZeros());
+    {
+        solve::SparseCholesky llt;  // its factor is held while it lives: gone before the run
+        llt.analyze(io::SparseReal(m.K + 1e-2 * lmax * m.M));
+        parent += llt.factor_bytes() + llt.work_bytes();
+    }
+    const double input = solve::sparse_bytes(m.K) + solve::SparseInertia::input_bytes(m.K);
+    b.set_limit(parent + input + 1e5, "--max-memory test");
+    try {
+        solve::lowest_modes(m.K, m.M, lmax, solve::Factorization::Supernodal, solve::CountRun::Beside);
+        ADD_FAILURE() << "not refused";
+    } catch (const UsageError& e) {
+        // Refused by the parent's check or by the child's own (its copy of the budget holds
+        // what the parent held at the fork): either names MUMPS and the count's process.
+        EXPECT_NE(std::string(e.what()).find("MUMPS LDL^T"), std::string::npos) << e.what();
+        EXPECT_NE(std::string(e.what()).find("Sturm count's process"), std::string::npos) << e.what();
+    }
+    b.set_limit(old_limit, old_origin);
 }
 
 // The count beside the factorisation changes when it is made, not what is found: the same
