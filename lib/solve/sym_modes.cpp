@@ -193,9 +193,9 @@ Eigen::Index krylov_dimension(Eigen::Index nev, Eigen::Index n) {
     return std::min<Eigen::Index>(n, std::max<Eigen::Index>(2 * nev + 1, nev + 20));
 }
 
-// The large models (CHOLMOD, MUMPS): K - sigma M analysed (its factor's memory held), the
-// count started beside it when asked, the numeric factorisation, then Lanczos on the
-// standard form. known >= 0: the count at lambda_max is already made (first_modes).
+// The large models (CHOLMOD, MUMPS): the count made first (inline) or started beside the
+// analysis of K - sigma M (its factor's memory held), the numeric factorisation, then
+// Lanczos on the standard form. known >= 0: the count at lambda_max is already made (first_modes).
 SymModes lowest_modes_large(const io::SparseReal& K, const io::SparseReal& M, double lambda_max, int known, CountRun run) {
     const Eigen::Index n = K.rows();
     SymModes out;
@@ -209,6 +209,16 @@ SymModes lowest_modes_large(const io::SparseReal& K, const io::SparseReal& M, do
     // MUMPS' estimate of its factorisation, until the count is collected.
     MemoryBudget::Hold counting;
     int want = known;
+    if (want < 0 && run != CountRun::Beside) {
+        // Inline: the count first, its factorisation gone before CHOLMOD's is analysed (never
+        // two side by side in one process: the BLAS is serial and not thread-safe), so that
+        // the peak is the larger of the two stages, not their sum: what --threads 1 offers
+        // a run refused for the two together.
+        const auto tc = Clock::now();
+        want = negatives_below(K, M, lambda_max, true);
+        out.times.count = since(tc);
+        t0 = Clock::now();
+    }
     {
         MemoryBudget::Hold shifted = process_memory_budget().hold(12.0 * static_cast<double>(K.nonZeros()), "K - sigma M");
         const bool fork = want < 0 && run == CountRun::Beside;
@@ -222,7 +232,7 @@ SymModes lowest_modes_large(const io::SparseReal& K, const io::SparseReal& M, do
             beside.emplace(K, M, lambda_max);
         }
         const io::SparseReal A = K - sigma * M;
-        factor.analyze(A);  // the factor's memory is checked and held before the count starts
+        factor.analyze(A);  // the factor's memory is checked and held before either factorises
         if (fork) {
             const double child = beside->factorisation_bytes();
             counting.release();  // its matrix is freed once MUMPS has its copy
@@ -231,17 +241,11 @@ SymModes lowest_modes_large(const io::SparseReal& K, const io::SparseReal& M, do
             // measured beside the parts at 21,060 DOF) and 10 % of the two factorisations,
             // whose sizes are estimates (docs/memory-limits.md, "The process tree").
             const double margin = 16e6 + 0.1 * (child + factor.factor_bytes() + factor.work_bytes());
-            process_memory_budget().require({{"CHOLMOD's work space", factor.work_bytes()}, {"margin", margin}},
-                                            "use a coarser mesh (--size, --sectors) or a machine with more memory");
+            process_memory_budget().require(
+                {{"CHOLMOD's work space", factor.work_bytes()}, {"margin", margin}},
+                "use --threads 1 (the Sturm count before the factorisation, not beside it), a coarser mesh or a "
+                "machine with more memory");
             beside->proceed();
-        } else if (want < 0) {
-            // Inline: the count before the numeric factorisation (never two factorisations
-            // side by side in one process: the BLAS is serial and not thread-safe).
-            out.times.factorise += since(t0);
-            const auto tc = Clock::now();
-            want = negatives_below(K, M, lambda_max, true);
-            out.times.count = since(tc);
-            t0 = Clock::now();
         }
         try {
             factor.factorize(A);
