@@ -6,7 +6,6 @@
 #include "io/atomic_file.hpp"
 #include "io/text.hpp"
 #include "cli/huge_pages.hpp"
-#include "cli/malloc_settings.hpp"
 #include "core/errors.hpp"
 #include "core/memory.hpp"
 #include "core/memory_budget.hpp"
@@ -483,7 +482,6 @@ std::string without_prefix(const std::string& tool, const char* what) {
 
 int run(int argc, char** argv, const Spec& spec, const std::function<int(Context&)>& body) {
     restart_with_huge_pages(argv);
-    return_freed_blocks_at_once();
     // A reader that stops early (`| head`) ends the tool quietly, as any Unix filter, also
     // when the parent ignores SIGPIPE (then a failed write would otherwise read as an error).
     std::signal(SIGPIPE, SIG_DFL);

@@ -2,6 +2,7 @@
 #include "analysis/verbs.hpp"
 #include "core/errors.hpp"
 #include "cli/backend.hpp"
+#include "cli/malloc_settings.hpp"
 #include "cli/tool.hpp"
 #include "io/container.hpp"
 #include "models/model.hpp"
@@ -44,6 +45,7 @@ int main(int argc, char** argv) {
         {"profile2mesh --size 40 | extrude3d --sectors 24 | assemble --model fe3d | modes --fmax 3000 --tsv",
          "the 3-D model (coarse, for a quick look)"},
     };
+    cli::return_freed_blocks_at_once();  // its --max-memory bounds the process tree
     return cli::run(argc, argv, spec, [&](cli::Context& ctx) {
         cli::exec_backend_if_asked(ctx.args(), "modes", argc, argv);
         double fmax = ctx.args().real("fmax");
