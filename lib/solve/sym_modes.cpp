@@ -5,6 +5,7 @@
 #include "solve/block_lanczos.hpp"
 #include "solve/canonical_basis.hpp"
 #include "solve/inertia_process.hpp"
+#include "solve/memory_estimates.hpp"
 #include "solve/sparse_cholesky.hpp"
 #include "solve/sparse_inertia.hpp"
 #include "solve/sturm.hpp"
@@ -65,12 +66,19 @@ private:
     Eigen::SimplicialLLT<io::SparseReal, Eigen::Lower, Eigen::AMDOrdering<int>> llt_;
 };
 
+// The Sturm count's matrix and MUMPS' copy of it [bytes] (K - lambda M has K's pattern:
+// assemble's M shares it).
+double count_input_bytes(const io::SparseReal& K) { return sparse_bytes(K) + SparseInertia::input_bytes(K); }
+
 int negatives_below(const io::SparseReal& K, const io::SparseReal& M, double lambda_max, bool large) {
-    io::SparseReal Kmax = K - lambda_max * M;
     if (large) {
+        const MemoryBudget::Hold input = process_memory_budget().hold(count_input_bytes(K), "K - lambda M and its MUMPS copy");
+        process_memory_budget().require({}, "use a coarser mesh (--size, --sectors)");
+        io::SparseReal Kmax = K - lambda_max * M;
         SparseInertia inertia;
         return inertia.negatives(Kmax);
     }
+    io::SparseReal Kmax = K - lambda_max * M;
     InertiaCounter inertia;
     return inertia.negatives(Kmax);
 }
@@ -185,9 +193,9 @@ Eigen::Index krylov_dimension(Eigen::Index nev, Eigen::Index n) {
     return std::min<Eigen::Index>(n, std::max<Eigen::Index>(2 * nev + 1, nev + 20));
 }
 
-// The large models (CHOLMOD, MUMPS): K - sigma M analysed (its factor's memory held), the
-// count started beside it when asked, the numeric factorisation, then Lanczos on the
-// standard form. known >= 0: the count at lambda_max is already made (first_modes).
+// The large models (CHOLMOD, MUMPS): the count made first (inline) or started beside the
+// analysis of K - sigma M (its factor's memory held), the numeric factorisation, then
+// Lanczos on the standard form. known >= 0: the count at lambda_max is already made (first_modes).
 SymModes lowest_modes_large(const io::SparseReal& K, const io::SparseReal& M, double lambda_max, int known, CountRun run) {
     const Eigen::Index n = K.rows();
     SymModes out;
@@ -196,23 +204,48 @@ SymModes lowest_modes_large(const io::SparseReal& K, const io::SparseReal& M, do
     auto t0 = Clock::now();
     SparseCholesky factor;
     std::optional<InertiaProcess> beside;
+    // What the count's process holds (the process tree's memory is checked, not this
+    // process's alone): its matrix and MUMPS' copy while it analyses, then that copy and
+    // MUMPS' estimate of its factorisation, until the count is collected.
+    MemoryBudget::Hold counting;
     int want = known;
+    if (want < 0 && run != CountRun::Beside) {
+        // Inline: the count first, its factorisation gone before CHOLMOD's is analysed (never
+        // two side by side in one process: the BLAS is serial and not thread-safe), so that
+        // the peak is the larger of the two stages, not their sum: what --threads 1 offers
+        // a run refused for the two together.
+        const auto tc = Clock::now();
+        want = negatives_below(K, M, lambda_max, true);
+        out.times.count = since(tc);
+        t0 = Clock::now();
+    }
     {
         MemoryBudget::Hold shifted = process_memory_budget().hold(12.0 * static_cast<double>(K.nonZeros()), "K - sigma M");
+        const bool fork = want < 0 && run == CountRun::Beside;
+        if (fork)
+            counting = process_memory_budget().hold(count_input_bytes(K), "K - lambda M in the Sturm count's process");
         process_memory_budget().require({}, "use a coarser mesh (--size, --sectors)");
-        const io::SparseReal A = K - sigma * M;
-        factor.analyze(A);  // the factor's memory is checked and held before the count starts
-        if (want < 0 && run == CountRun::Beside) {
+        // The count's analysis runs beside this one; neither factorises before the two
+        // estimates are checked together.
+        if (fork) {
             out.times.beside = true;
             beside.emplace(K, M, lambda_max);
-        } else if (want < 0) {
-            // Inline: the count before the numeric factorisation (never two factorisations
-            // side by side in one process: the BLAS is serial and not thread-safe).
-            out.times.factorise += since(t0);
-            const auto tc = Clock::now();
-            want = negatives_below(K, M, lambda_max, true);
-            out.times.count = since(tc);
-            t0 = Clock::now();
+        }
+        const io::SparseReal A = K - sigma * M;
+        factor.analyze(A);  // the factor's memory is checked and held before either factorises
+        if (fork) {
+            const double child = beside->factorisation_bytes();
+            counting.release();  // its matrix is freed once MUMPS has its copy
+            counting = process_memory_budget().hold(child, "MUMPS LDL^T in the Sturm count's process");
+            // The margin: the two processes' own memory (code, stacks, allocator: 14 MB
+            // measured beside the parts at 21,060 DOF) and 10 % of the two factorisations,
+            // whose sizes are estimates (docs/memory-limits.md, "The process tree").
+            const double margin = 16e6 + 0.1 * (child + factor.factor_bytes() + factor.work_bytes());
+            process_memory_budget().require(
+                {{"CHOLMOD's work space", factor.work_bytes()}, {"margin", margin}},
+                "use --threads 1 (the Sturm count before the factorisation, not beside it), a coarser mesh or a "
+                "machine with more memory");
+            beside->proceed();
         }
         try {
             factor.factorize(A);
@@ -224,6 +257,7 @@ SymModes lowest_modes_large(const io::SparseReal& K, const io::SparseReal& M, do
     if (beside) {
         const auto tw = Clock::now();
         want = beside->wait();
+        counting.release();
         out.times.wait = since(tw);
         out.times.count = beside->seconds();
     }
