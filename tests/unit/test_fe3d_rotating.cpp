@@ -161,9 +161,13 @@ TEST(Fe3dRotating, PaperStiffeningIsSolvedButNotCertified) {
 }
 
 TEST(Fe3dRotating, SameResultWhateverTheThreadCount) {
-    const Models& m = models_for(Stiffening::Prestress);
-    const CampbellResult& one = solid_result(Stiffening::Prestress);
-    CampbellResult two = analysis::campbell_fe3d(m.solid, spec(2));
+    // The same section on 12 sectors: the threads split the same work (the basis, one speed
+    // per worker) on any mesh, and bit-identity is no property of the size; the 48-sector
+    // model's second solve cost a quarter of this executable (a third under the sanitizers).
+    const models::Fe3dMatrices m = models::assemble_fe3d(mesh::revolve(section(), 12), kSteel, Stiffening::Prestress, 2);
+    const CampbellResult one = analysis::campbell_fe3d(m, spec(1));
+    CampbellResult two = analysis::campbell_fe3d(m, spec(2));
+    ASSERT_GE(one.roots.size(), 20u);
     ASSERT_EQ(one.roots.size(), two.roots.size());
     for (size_t k = 0; k < one.roots.size(); ++k) {
         EXPECT_EQ(one.roots[k].omega, two.roots[k].omega);
