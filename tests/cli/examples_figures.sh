@@ -17,8 +17,13 @@ require profile2mesh extrude3d assemble modes campbell mactrack orbits matinfo c
 command -v gnuplot > /dev/null || { echo "FAIL: no gnuplot"; exit 1; }
 
 N=40
+# The imperfect-wheel part of the study (nothing of it is checked here but that its rules run
+# and the README lists their files) on the windows of tests/cli/imperfect.sh, which checks its
+# numbers on them: the defaults' 101 + 51 + 3 x 21 speeds cost a third of this test's CPU.
+IMP=(IMP_BASIS_FMAX=12000 IMP_CROSS_SPEEDS=470:500:2 IMP_VEER_SPEEDS=1090:1106:2 IMP_TRACK_SPEEDS=496:510:2 IMP_CONTACT='1e8 2e8')
 MK=(make -f "$EW_SRC/Makefile.examples" R=r SHARE="$EW_SRC/share/eulerwheel" SECTION='--size 35' SECTORS=24
-    SPEEDS=0:300:50 VEER_SPEEDS=0:1000:25 ZOOM_N=$N WHEELSET_SECTION='--wheelset standard --size 60' WHEELSET_SPEEDS=0:350:175)
+    SPEEDS=0:300:50 VEER_SPEEDS=0:1000:25 ZOOM_N=$N WHEELSET_SECTION='--wheelset standard --size 60' WHEELSET_SPEEDS=0:350:175
+    "${IMP[@]}")
 "${MK[@]}" -j2 > make.out 2>&1 || { fail "make (the whole study)"; tail -n 15 make.out; finish; }
 
 for f in campbell campbell-model2 coupling fig3 fig3-b fig3-c fig3-d fig3-e fig3-f fig5 fig6 fig7 fig8 frf-model3 frf-model3-zoom frf-model2 frf-model2-zoom \
