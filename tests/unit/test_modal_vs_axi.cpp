@@ -20,6 +20,7 @@
 #include "models/assembly_axi.hpp"
 #include "models/assembly_fe3d.hpp"
 #include "models/assembly_modal.hpp"
+#include "sanitized_sizes.hpp"
 
 #include <Eigen/Eigenvalues>
 #include <gtest/gtest.h>
@@ -45,12 +46,15 @@ constexpr double kHighKmh = 600;
 const double kHighOmega = kHighKmh / 3.6 / kR;  // [rad/s]
 
 // The annulus of test_fe3d_rotating (r 0.15..0.4 m, 30 mm thick), Q8 -> H20 on 48 sectors:
-// the 3-D model is within ~1 % of the axi one up to h = 6.
+// the 3-D model is within ~1 % of the axi one up to h = 6. Under the sanitizers
+// (sanitized_sizes.hpp) on 24 sectors: the first test's tolerance is the mesh's own
+// Model 1 - Model 3 difference, measured per branch (7.1 % worst there, 0.62 % on 48), and
+// every one of the 38 branches is still found with its labels.
 mesh::SectionMesh section() { return mesh::structured_rectangle({0.0, 0.03, 0.15, kR}, 2, 5, mesh::ElementType::Q8); }
 
 const models::Fe3dMatrices& wheel() {
     static const models::Fe3dMatrices m =
-        models::assemble_fe3d(mesh::revolve(section(), 48), kSteel, Stiffening::Prestress, 2);
+        models::assemble_fe3d(mesh::revolve(section(), test::sanitized_sizes() ? 24 : 48), kSteel, Stiffening::Prestress, 2);
     return m;
 }
 

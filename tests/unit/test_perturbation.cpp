@@ -13,6 +13,7 @@
 #include "models/assembly_fe3d.hpp"
 #include "models/prestress_fe3d.hpp"
 #include "solve/sym_modes.hpp"
+#include "sanitized_sizes.hpp"
 
 #include <gtest/gtest.h>
 
@@ -304,7 +305,14 @@ std::vector<Pair> harmonic_pairs(const mesh::SolidMesh& m, int count) {
 constexpr int kModes = 60;
 constexpr double kDegenerate = 1e-10;
 
-mesh::SolidMesh coarse_wheel() { return mesh::revolve(wheel_section(35), 24); }
+// Under the sanitizers (sanitized_sizes.hpp) the perfect and the rim-lobed wheels have a
+// coarser section, 60 mm, on the same 24 sectors: degeneracy and the selection rule are the
+// group's (C_3 in C_24) whatever the section's mesh, and the rim's h = 6 split keeps 18 x
+// its bound there. The web-lobed wheel stays at 35 mm: its h = 6 split (order A^4) is 1.5 x
+// its bound at 60 mm and below it at 50 mm.
+mesh::SolidMesh coarse_wheel(bool reducible = true) {
+    return mesh::revolve(wheel_section(reducible && test::sanitized_sizes() ? 60 : 35), 24);
+}
 
 TEST(PerturbationModes, PerfectWheelHasEveryPairDegenerate) {
     const auto pairs = harmonic_pairs(coarse_wheel(), kModes);
@@ -313,8 +321,8 @@ TEST(PerturbationModes, PerfectWheelHasEveryPairDegenerate) {
         EXPECT_LT(std::abs(pr.f2 - pr.f1), kDegenerate * pr.f1) << "h = " << pr.h << " at " << pr.f1 << " Hz";
 }
 
-void group_theory(const Perturbation& p, double split3_min, double split6_min) {
-    mesh::SolidMesh m = coarse_wheel();
+void group_theory(const Perturbation& p, double split3_min, double split6_min, bool reducible = true) {
+    mesh::SolidMesh m = coarse_wheel(reducible);
     mesh::perturb(m, p);
     double s3 = 0, s6 = 0, other = 0;
     int n3 = 0, n6 = 0, n_other = 0;
@@ -344,7 +352,7 @@ TEST(PerturbationModes, ThreeLobedRimSplitsOnlyTheMultiplesOfThree) {
 }
 
 TEST(PerturbationModes, ThreeLobedWebSplitsOnlyTheMultiplesOfThree) {
-    group_theory(make(PerturbationKind::WebThickness, 3, 0.1), 1e-5, 1e-8);
+    group_theory(make(PerturbationKind::WebThickness, 3, 0.1), 1e-5, 1e-8, false);
 }
 
 }  // namespace
