@@ -72,7 +72,8 @@ double count_input_bytes(const io::SparseReal& K) { return sparse_bytes(K) + Spa
 
 int negatives_below(const io::SparseReal& K, const io::SparseReal& M, double lambda_max, bool large) {
     if (large) {
-        const MemoryBudget::Hold input = process_memory_budget().hold(count_input_bytes(K), "K - lambda M and its MUMPS copy");
+        const MemoryBudget::Hold input =
+            process_memory_budget().hold(count_input_bytes(K), "K - lambda M and its MUMPS copy");
         process_memory_budget().require({}, "use a coarser mesh (--size, --sectors)");
         io::SparseReal Kmax = K - lambda_max * M;
         SparseInertia inertia;
@@ -222,8 +223,7 @@ SymModes lowest_modes_large(const io::SparseReal& K, const io::SparseReal& M, do
     {
         MemoryBudget::Hold shifted = process_memory_budget().hold(12.0 * static_cast<double>(K.nonZeros()), "K - sigma M");
         const bool fork = want < 0 && run == CountRun::Beside;
-        if (fork)
-            counting = process_memory_budget().hold(count_input_bytes(K), "K - lambda M in the Sturm count's process");
+        if (fork) counting = process_memory_budget().hold(count_input_bytes(K), "K - lambda M in the Sturm count's process");
         process_memory_budget().require({}, "use a coarser mesh (--size, --sectors)");
         // The count's analysis runs beside this one; neither factorises before the two
         // estimates are checked together.

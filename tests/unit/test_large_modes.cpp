@@ -172,7 +172,10 @@ TEST(InertiaProcess, SendsItsEstimateBeforeFactorising) {
     EXPECT_DOUBLE_EQ(bytes, mumps + solve::SparseInertia::input_bytes(A));
     child.proceed();
     EXPECT_EQ(child.wait(), count);
-    { solve::InertiaProcess refused(m.K, m.M, lam); EXPECT_GT(refused.factorisation_bytes(), 0.0); }
+    {
+        solve::InertiaProcess refused(m.K, m.M, lam);
+        EXPECT_GT(refused.factorisation_bytes(), 0.0);
+    }
 }
 
 // The limit is on the two processes together: one the parent's parts fit in but not with
