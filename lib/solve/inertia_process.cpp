@@ -174,14 +174,7 @@ double InertiaProcess::factorisation_bytes() {
         estimated_ = true;
         return h.bytes;
     }
-    ::close(fd_);
-    fd_ = -1;
-    int status = 0;
-    while (::waitpid(pid_, &status, 0) < 0 && errno == EINTR) {
-    }
-    pid_ = -1;
-    seconds_ = h.seconds;
-    child_failed(h, complete, message, status);
+    child_failed(h, complete, message, finish(h.seconds));
 }
 
 void InertiaProcess::proceed() {
@@ -200,15 +193,20 @@ int InertiaProcess::wait() {
     Header h;
     std::string message;
     const bool complete = receive(fd_, h, message);
+    const int status = finish(h.seconds);
+    if (complete && h.outcome == Outcome::Counted) return h.count;
+    child_failed(h, complete, message, status);
+}
+
+int InertiaProcess::finish(double seconds) {
     ::close(fd_);
     fd_ = -1;
     int status = 0;
     while (::waitpid(pid_, &status, 0) < 0 && errno == EINTR) {
     }
     pid_ = -1;
-    seconds_ = h.seconds;
-    if (complete && h.outcome == Outcome::Counted) return h.count;
-    child_failed(h, complete, message, status);
+    seconds_ = seconds;
+    return status;
 }
 
 }  // namespace ew::solve

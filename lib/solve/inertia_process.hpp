@@ -38,6 +38,7 @@ public:
     double seconds() const { return seconds_; }  // the child's time for the count [s]
 
 private:
+    int finish(double seconds);  // closes the channel, reaps the child: its wait status
     int pid_ = -1, fd_ = -1, go_ = -1;
     bool estimated_ = false;
     double seconds_ = 0;
