@@ -3,8 +3,7 @@
 // which a smaller mesh exercises on the same code paths at a fraction of the 5-12x cost of
 // instrumented code. Every assertion still runs and holds there (the reduced sizes are
 // chosen so that they do); the full sizes run in the normal suite (ctest on build/), so no
-// check is lost overall. The list and the measured times: docs/verification.md, "ctest wall
-// time".
+// check is lost overall. The list and the measured times: docs/verification.md §32.
 #pragma once
 #include <cstdlib>
 #include <cstring>
